@@ -1,0 +1,63 @@
+"""`emot ...`: a thin command line over the public API."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+from emot.commands import gep_commands
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="emot", description="Evolve the motion of physically simulated characters "
+        "with Gene Expression Programming.")
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    gep_commands.add_parsers(sub)
+    return parser
+
+
+_EXPRESS_VALUE_OPTIONS = {"--head", "--genes", "--link", "--at"}
+_FLAGS = {"--json", "-h", "--help"}
+
+
+def _protect_chromosome(argv: list[str]) -> list[str]:
+    """Let `emot gep express -b*ab ...` work: a chromosome may begin with '-'.
+
+    argparse takes such a token for an option, so the first token after `gep express` that is
+    neither an option nor an option's value is moved behind `--`.
+    """
+    if argv[:2] != ["gep", "express"] or "--" in argv:
+        return argv
+    rest, expects_value = argv[2:], False
+    for k, token in enumerate(rest):
+        if expects_value:
+            expects_value = False
+        elif token in _EXPRESS_VALUE_OPTIONS:
+            expects_value = True
+        elif token.split("=")[0] in _EXPRESS_VALUE_OPTIONS or token in _FLAGS:
+            continue
+        else:
+            return argv[:2] + rest[:k] + rest[k + 1:] + ["--", token]
+    return argv
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    args = parser.parse_args(_protect_chromosome(argv))
+    try:
+        return int(args.handler(args) or 0)
+    except (ValueError, OSError) as exc:  # bad input: one line, no traceback
+        if os.environ.get("EMOT_DEBUG"):
+            raise
+        print(f"emot: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("emot: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,1 @@
+"""Handlers of the command line, one module per group of commands."""

@@ -1,0 +1,158 @@
+"""The hot kernel: all programs of a population on a batch of inputs, in one call.
+
+Two shapes of input cover every use:
+- `evaluate_each`: each individual has its own inputs `[P, C]` (a controller reads its own
+  simulation's sensors) and every gene gives one output `[P, G]`;
+- `evaluate_cases`: all individuals share fitness cases `[N, C]` (symbolic regression), giving
+  `[P, G, N]`.
+The scalar definitions come from the primitive table; `_apply` only dispatches on opcodes.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from emot.gep.karva import Programs
+from emot.gep.primitives import BY_NAME
+
+_ADD = numba.njit(BY_NAME["add"].scalar)
+_SUB = numba.njit(BY_NAME["sub"].scalar)
+_MUL = numba.njit(BY_NAME["mul"].scalar)
+_DIV = numba.njit(BY_NAME["div"].scalar)
+_SQRT = numba.njit(BY_NAME["sqrt"].scalar)
+_IFNEG = numba.njit(BY_NAME["ifneg"].scalar)
+_NEG = numba.njit(BY_NAME["neg"].scalar)
+_ABS = numba.njit(BY_NAME["abs"].scalar)
+_MIN = numba.njit(BY_NAME["min"].scalar)
+_MAX = numba.njit(BY_NAME["max"].scalar)
+_SIN = numba.njit(BY_NAME["sin"].scalar)
+_COS = numba.njit(BY_NAME["cos"].scalar)
+_TANH = numba.njit(BY_NAME["tanh"].scalar)
+_EXP = numba.njit(BY_NAME["exp"].scalar)
+_LOG = numba.njit(BY_NAME["log"].scalar)
+_SQ = numba.njit(BY_NAME["sq"].scalar)
+
+
+@numba.njit(cache=True, inline="always")
+def apply(op, a, b, c):
+    """Primitive `op` (its opcode) on arguments a, b, c (extra ones ignored)."""
+    if op == 0:
+        return _ADD(a, b)
+    if op == 1:
+        return _SUB(a, b)
+    if op == 2:
+        return _MUL(a, b)
+    if op == 3:
+        return _DIV(a, b)
+    if op == 4:
+        return _SQRT(a)
+    if op == 5:
+        return _IFNEG(a, b, c)
+    if op == 6:
+        return _NEG(a)
+    if op == 7:
+        return _ABS(a)
+    if op == 8:
+        return _MIN(a, b)
+    if op == 9:
+        return _MAX(a, b)
+    if op == 10:
+        return _SIN(a)
+    if op == 11:
+        return _COS(a)
+    if op == 12:
+        return _TANH(a)
+    if op == 13:
+        return _EXP(a)
+    if op == 14:
+        return _LOG(a)
+    if op == 15:
+        return _SQ(a)
+    return np.nan
+
+
+@numba.njit(cache=True)
+def _each(op, arg, value, size, inputs, out):
+    n_pop, n_genes, length = op.shape
+    buf = np.empty(length + 3)
+    for p in range(n_pop):
+        x = inputs[p]
+        for g in range(n_genes):
+            o = op[p, g]
+            a = arg[p, g]
+            for i in range(size[p, g] - 1, -1, -1):
+                k = o[i]
+                if k == -1:
+                    buf[i] = x[a[i]]
+                elif k == -2:
+                    buf[i] = value[p, g, i]
+                else:
+                    c = a[i]
+                    buf[i] = apply(k, buf[c], buf[c + 1], buf[c + 2])
+            out[p, g] = buf[0]
+
+
+@numba.njit(cache=True)
+def _cases(op, arg, value, size, cases, out):
+    n_pop, n_genes, length = op.shape
+    n_cases = cases.shape[0]
+    buf = np.empty((length + 3, n_cases))
+    for p in range(n_pop):
+        for g in range(n_genes):
+            o = op[p, g]
+            a = arg[p, g]
+            for i in range(size[p, g] - 1, -1, -1):
+                k = o[i]
+                if k == -1:
+                    for j in range(n_cases):
+                        buf[i, j] = cases[j, a[i]]
+                elif k == -2:
+                    for j in range(n_cases):
+                        buf[i, j] = value[p, g, i]
+                else:
+                    c = a[i]
+                    for j in range(n_cases):
+                        buf[i, j] = apply(k, buf[c, j], buf[c + 1, j], buf[c + 2, j])
+            for j in range(n_cases):
+                out[p, g, j] = buf[0, j]
+
+
+def evaluate_each(programs: Programs, inputs: np.ndarray, out: np.ndarray | None = None
+                  ) -> np.ndarray:
+    """Outputs `[P, G]` of every gene, each individual on its own inputs `[P, C]`."""
+    n_pop, n_genes = programs.shape
+    if inputs.shape[0] != n_pop:
+        raise ValueError(f"inputs have {inputs.shape[0]} rows for {n_pop} individuals")
+    if out is None:
+        out = np.empty((n_pop, n_genes))
+    _each(programs.op, programs.arg, programs.value, programs.size,
+          np.ascontiguousarray(inputs, dtype=np.float64), out)
+    return out
+
+
+def evaluate_cases(programs: Programs, cases: np.ndarray) -> np.ndarray:
+    """Outputs `[P, G, N]` of every gene on shared fitness cases `[N, C]`."""
+    n_pop, n_genes = programs.shape
+    cases = np.ascontiguousarray(np.atleast_2d(cases), dtype=np.float64)
+    out = np.empty((n_pop, n_genes, cases.shape[0]))
+    _cases(programs.op, programs.arg, programs.value, programs.size, cases, out)
+    return out
+
+
+@numba.njit(cache=True)
+def _link(outputs, opcode, linked):
+    n_pop, n_genes, n_cases = outputs.shape
+    for p in range(n_pop):
+        for j in range(n_cases):
+            acc = outputs[p, 0, j]
+            for g in range(1, n_genes):
+                acc = apply(opcode, acc, outputs[p, g, j], 0.0)
+            linked[p, j] = acc
+
+
+def link(outputs: np.ndarray, opcode: int) -> np.ndarray:
+    """Genes linked left to right by a binary primitive: `[P, G, N]` -> `[P, N]`."""
+    linked = np.empty((outputs.shape[0], outputs.shape[2]))
+    _link(np.ascontiguousarray(outputs), opcode, linked)
+    return linked

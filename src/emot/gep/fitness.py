@@ -1,0 +1,48 @@
+"""Fitness transforms (EMOT eqs. 3-4) and Ferreira's fitness for fitness cases.
+
+Standardized fitness: lower is better, 0 is ideal. Adjusted: 1 / (1 + standardized), in (0, 1].
+Normalized: adjusted (or any non-negative "higher is better" fitness) divided by its sum over
+the population, so that it sums to 1; it is what selection reads.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def adjusted(standardized: np.ndarray) -> np.ndarray:
+    """EMOT eq. (3): 1 / (1 + f_std); non-finite or negative input counts as worst (0)."""
+    std = np.asarray(standardized, dtype=np.float64)
+    out = np.zeros_like(std)
+    ok = np.isfinite(std) & (std >= 0)
+    out[ok] = 1.0 / (1.0 + std[ok])
+    return out
+
+
+def normalized(fitness: np.ndarray) -> np.ndarray:
+    """EMOT eq. (4): f / sum(f) over the population; uniform when all are zero."""
+    f = np.asarray(fitness, dtype=np.float64)
+    total = f.sum()
+    if not total > 0:
+        return np.full(f.shape, 1.0 / f.size)
+    return f / total
+
+
+def ferreira_fitness(predictions: np.ndarray, target: np.ndarray, selection_range: float,
+                     precision: float, relative: bool = False) -> np.ndarray:
+    """Ferreira 2001 eq. (3.1a/b): f = sum_j (M - E_j) over cases, per individual.
+
+    E_j is |C_j - T_j| (or, relative, 100 |C_j - T_j| / |T_j|, in percent); an error at or
+    below `precision` counts as 0; a case whose error exceeds M (or is not finite) adds 0.
+    `predictions` is `[P, N]`, `target` is `[N]`; the result is `[P]`, at most N * M.
+    """
+    pred = np.asarray(predictions, dtype=np.float64)
+    target = np.asarray(target, dtype=np.float64)
+    with np.errstate(all="ignore"):
+        error = np.abs(pred - target)
+        if relative:
+            error = 100.0 * error / np.abs(target)
+    error = np.where(error <= precision, 0.0, error)
+    score = np.where(np.isfinite(error) & (error <= selection_range),
+                     selection_range - error, 0.0)
+    return score.sum(axis=-1)

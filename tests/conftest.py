@@ -1,0 +1,13 @@
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED = ROOT.parent / "shared"
+REFERENCE = SHARED / "reference"
+
+
+@pytest.fixture
+def sr_csv() -> Path:
+    """Ferreira's 10 fitness cases; shipped in tests/data so the suite runs without shared/."""
+    return ROOT / "tests" / "data" / "ferreira2001-sr.csv"
