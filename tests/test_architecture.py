@@ -1,6 +1,7 @@
 """Layering rules of DESIGN.md: gep imports only numpy/numba; sim never imports gep."""
 
 import ast
+import sys
 from pathlib import Path
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "emot"
@@ -18,11 +19,11 @@ def imports(path: Path) -> set[str]:
 
 def test_gep_imports_only_numpy_and_numba():
     allowed = {"numpy", "numba", "sympy"}  # sympy only inside export's functions
-    stdlib = {"__future__", "math", "dataclasses", "typing", "collections", "collections.abc"}
     for path in (SRC / "gep").glob("*.py"):
         for name in imports(path):
             top = name.split(".")[0]
-            assert top in allowed or name in stdlib or name.startswith("emot.gep"), (path, name)
+            ok = top in allowed or top in sys.stdlib_module_names or name.startswith("emot.gep")
+            assert ok, (path, name)
 
 
 def test_sympy_is_imported_lazily():

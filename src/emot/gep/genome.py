@@ -9,6 +9,7 @@ is three arrays: `genes [P, G, h+t]`, `dc [P, G, t]` (width 0 without constants)
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -47,48 +48,48 @@ class GenomeSpec:
     def has_constants(self) -> bool:
         return self.n_constants > 0
 
-    @property
+    @cached_property
     def n_terminals(self) -> int:
         """Variables plus the constant marker, if any."""
         return len(self.terminals) + (1 if self.has_constants else 0)
 
-    @property
+    @cached_property
     def n_symbols(self) -> int:
         return self.n_functions + self.n_terminals
 
-    @property
+    @cached_property
     def max_arity(self) -> int:
         return max(p.arity for p in self.primitives)
 
-    @property
+    @cached_property
     def tail(self) -> int:
         return self.head * (self.max_arity - 1) + 1
 
-    @property
+    @cached_property
     def gene_length(self) -> int:
         return self.head + self.tail
 
-    @property
+    @cached_property
     def dc_length(self) -> int:
         return self.tail if self.has_constants else 0
 
-    @property
+    @cached_property
     def constant_symbol(self) -> int:
         """The integer of `?`, or -1 without constants."""
         return self.n_symbols - 1 if self.has_constants else -1
 
-    @property
+    @cached_property
     def arities(self) -> np.ndarray:
         """Arity of every symbol, terminals 0."""
         a = np.zeros(self.n_symbols, dtype=np.int32)
         a[: self.n_functions] = [p.arity for p in self.primitives]
         return a
 
-    @property
+    @cached_property
     def opcodes(self) -> np.ndarray:
         return np.array([p.opcode for p in self.primitives], dtype=np.int32)
 
-    @property
+    @cached_property
     def symbol_names(self) -> tuple[str, ...]:
         marker = (CONSTANT_MARKER,) if self.has_constants else ()
         return tuple(p.name for p in self.primitives) + self.terminals + marker

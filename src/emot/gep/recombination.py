@@ -19,56 +19,69 @@ def _pairs(rng: np.random.Generator, n: int, rate: float) -> np.ndarray:
     return chosen[: chosen.size // 2 * 2].reshape(-1, 2)
 
 
-def _flat(pop: Population, i: int) -> np.ndarray:
-    return np.concatenate([pop.genes[i], pop.dc[i]], axis=1).reshape(-1)
+def _flat(spec: GenomeSpec, pop: Population) -> np.ndarray:
+    """Chromosomes as rows `[P, G * (L + D)]`, each gene as head, tail, then Dc."""
+    return np.concatenate([pop.genes, pop.dc], axis=2).reshape(pop.size, -1)
+
+
+def _unflat(spec: GenomeSpec, flat: np.ndarray, constants: np.ndarray) -> Population:
+    rows = flat.reshape(flat.shape[0], spec.n_genes, -1)
+    return Population(rows[:, :, : spec.gene_length].copy(),
+                      rows[:, :, spec.gene_length :].copy(), constants)
 
 
 def cross_flat(a: np.ndarray, b: np.ndarray, cuts: list[int]) -> tuple[np.ndarray, np.ndarray]:
     """Exchange the material between alternate cuts (bond k = before position k)."""
     a2, b2 = a.copy(), b.copy()
-    bounds = [*cuts, a.size]
-    for lo, hi in zip(bounds[0::2], bounds[1::2], strict=False):
-        a2[lo:hi], b2[lo:hi] = b[lo:hi], a[lo:hi]
+    _swap(a2, b2, cuts)
     return a2, b2
 
 
-def _cross(spec: GenomeSpec, pop: Population, out: Population, i: int, j: int,
-           cuts: list[int]) -> None:
-    a, b = cross_flat(_flat(pop, i), _flat(pop, j), cuts)
+def _swap(a: np.ndarray, b: np.ndarray, cuts: list[int]) -> None:
+    """In place: exchange the material between alternate cuts."""
+    bounds = [*cuts, a.size]
+    for lo, hi in zip(bounds[0::2], bounds[1::2], strict=False):
+        keep = a[lo:hi].copy()
+        a[lo:hi] = b[lo:hi]
+        b[lo:hi] = keep
+
+
+def _recombine(rng: np.random.Generator, spec: GenomeSpec, pop: Population, rate: float,
+               n_cuts: int) -> Population:
+    pairs = _pairs(rng, pop.size, rate)
+    if pairs.size == 0:
+        return pop
+    flat = _flat(spec, pop)
+    constants = pop.constants.copy()
     row = spec.gene_length + spec.dc_length
-    for dst, flat in ((i, a), (j, b)):
-        genes_dc = flat.reshape(spec.n_genes, row)
-        out.genes[dst] = genes_dc[:, : spec.gene_length]
-        out.dc[dst] = genes_dc[:, spec.gene_length :]
-    if spec.has_constants:
-        # Position of each gene's first Dc symbol; swapped there means its constants swap.
-        first_dc = np.arange(spec.n_genes) * row + spec.gene_length
-        swapped = np.searchsorted(np.array(cuts), first_dc, side="right") % 2 == 1
-        out.constants[i, swapped] = pop.constants[j, swapped]
-        out.constants[j, swapped] = pop.constants[i, swapped]
+    first_dc = np.arange(spec.n_genes) * row + spec.gene_length
+    length = flat.shape[1]
+    for i, j in pairs:
+        if n_cuts == 1 or length < 3:
+            cuts = [int(rng.integers(1, length))]
+        else:
+            lo = int(rng.integers(1, length - 1))
+            cuts = [lo, int(rng.integers(lo + 1, length))]
+        _swap(flat[i], flat[j], cuts)
+        if spec.has_constants:
+            # A gene's constants swap when the first symbol of its Dc does.
+            swapped = np.searchsorted(np.array(cuts), first_dc, side="right") % 2 == 1
+            keep = constants[i, swapped].copy()
+            constants[i, swapped] = constants[j, swapped]
+            constants[j, swapped] = keep
+    return _unflat(spec, flat, constants)
 
 
 def recombine_one_point(rng: np.random.Generator, spec: GenomeSpec, pop: Population,
                         rate: float) -> Population:
     """One-point recombination of the chosen pairs."""
-    out = pop.copy()
-    length = spec.n_genes * (spec.gene_length + spec.dc_length)
-    for i, j in _pairs(rng, pop.size, rate):
-        _cross(spec, pop, out, i, j, [int(rng.integers(1, length))])
-    return out
+    return _recombine(rng, spec, pop, rate, 1)
 
 
 def recombine_two_point(rng: np.random.Generator, spec: GenomeSpec, pop: Population,
                         rate: float) -> Population:
     """Two-point recombination of the chosen pairs (two distinct bonds)."""
-    out = pop.copy()
-    length = spec.n_genes * (spec.gene_length + spec.dc_length)
-    if length < 3:
-        return recombine_one_point(rng, spec, pop, rate)
-    for i, j in _pairs(rng, pop.size, rate):
-        cuts = np.sort(rng.choice(np.arange(1, length), 2, replace=False))
-        _cross(spec, pop, out, i, j, [int(cuts[0]), int(cuts[1])])
-    return out
+    return _recombine(rng, spec, pop, rate, 2)
 
 
 def recombine_genes(rng: np.random.Generator, spec: GenomeSpec, pop: Population, rate: float
