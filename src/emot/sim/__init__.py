@@ -1,0 +1,1 @@
+"""Physics: MuJoCo characters and population rollouts. Never imports the GEP engine."""

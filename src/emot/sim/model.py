@@ -1,0 +1,158 @@
+"""Load a character (MJCF), list its actuators and sensors, name every terminal channel.
+
+Contracts (DESIGN): terminals are the scalar channels of the `<sensor>` block, named `NAME` for
+a one-dimensional sensor and `NAME[i]` otherwise, preceded by `t` (simulation time); outputs
+are velocity actuators, in the order of the `<actuator>` block, clipped to their ctrlrange.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from emot.errors import EmotError
+
+TIME = "t"
+CHARACTERS = Path(__file__).resolve().parent.parent / "characters"
+
+
+@dataclass(frozen=True)
+class Channel:
+    """One terminal: a scalar the controller reads."""
+
+    name: str
+    kind: str  # "time" or "sensor"
+    sensor: str = ""
+    index: int = 0
+    address: int = -1  # into sensordata
+
+
+@dataclass(frozen=True)
+class Character:
+    """A compiled model with its named terminals and outputs."""
+
+    model: mujoco.MjModel
+    xml: str
+    channels: tuple[Channel, ...]
+    actuators: tuple[str, ...]
+    ctrlrange: np.ndarray  # [nu, 2]
+
+    @property
+    def terminals(self) -> tuple[str, ...]:
+        return tuple(c.name for c in self.channels)
+
+    @property
+    def sensor_addresses(self) -> np.ndarray:
+        return np.array([c.address for c in self.channels if c.kind == "sensor"], np.int64)
+
+    def sensor_slice(self, name: str) -> slice:
+        """The columns of sensor `name` in sensordata."""
+        sid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, name)
+        if sid < 0:
+            known = ", ".join(sensor_names(self.model))
+            raise EmotError(f"the model has no sensor {name!r}; its sensors are {known}")
+        adr = int(self.model.sensor_adr[sid])
+        return slice(adr, adr + int(self.model.sensor_dim[sid]))
+
+    def body_id(self, name: str) -> int:
+        bid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_BODY, name)
+        if bid < 0:
+            raise EmotError(f"the model has no body {name!r}")
+        return bid
+
+    def site_id(self, name: str) -> int:
+        sid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SITE, name)
+        if sid < 0:
+            raise EmotError(f"the model has no site {name!r}")
+        return sid
+
+
+def sensor_names(model: mujoco.MjModel) -> list[str]:
+    return [model.sensor(i).name or f"sensor{i}" for i in range(model.nsensor)]
+
+
+def character_path(name_or_path: str | Path) -> Path:
+    """A packaged character by name (`jumper`, `madzia`) or a path to an MJCF file."""
+    path = Path(name_or_path)
+    if path.suffix == "" and (CHARACTERS / f"{path.name}.xml").exists():
+        return CHARACTERS / f"{path.name}.xml"
+    if not path.exists():
+        known = ", ".join(sorted(p.stem for p in CHARACTERS.glob("*.xml")))
+        raise EmotError(f"no character {str(name_or_path)!r}: not a file, and the packaged "
+                        f"characters are {known}")
+    return path
+
+
+def load_spec(source: str | Path) -> mujoco.MjSpec:
+    """Parse an MJCF file (or a packaged character's name) into an editable MjSpec."""
+    path = character_path(source)
+    try:
+        return mujoco.MjSpec.from_file(str(path))
+    except Exception as exc:  # MuJoCo's parser raises ValueError with its message
+        raise EmotError(f"{path}: MuJoCo cannot read it: {_one_line(exc)}") from None
+
+
+def compile_spec(spec: mujoco.MjSpec, origin: str = "model") -> Character:
+    """Compile a spec into a Character; checks the two contracts."""
+    try:
+        model = spec.compile()
+    except Exception as exc:
+        raise EmotError(f"{origin}: MuJoCo cannot compile it: {_one_line(exc)}") from None
+    return from_model(model, spec.to_xml(), origin)
+
+
+def load(source: str | Path) -> Character:
+    """Load a character: a packaged name or an MJCF path."""
+    return compile_spec(load_spec(source), str(character_path(source)))
+
+
+def from_xml(xml: str, origin: str = "model.xml") -> Character:
+    """A Character from MJCF text (e.g. a run folder's model.xml)."""
+    try:
+        spec = mujoco.MjSpec.from_string(xml)
+    except Exception as exc:
+        raise EmotError(f"{origin}: MuJoCo cannot read it: {_one_line(exc)}") from None
+    return compile_spec(spec, origin)
+
+
+def _one_line(exc: Exception) -> str:
+    return " ".join(str(exc).split())
+
+
+def from_model(model: mujoco.MjModel, xml: str, origin: str) -> Character:
+    _check_actuators(model, origin)
+    channels = [Channel(TIME, "time")]
+    if model.nsensor == 0:
+        raise EmotError(f"{origin}: the model has no <sensor>; its sensors are the "
+                        "controller's terminals (add e.g. <jointpos joint=.../>)")
+    for i, name in enumerate(sensor_names(model)):
+        dim, adr = int(model.sensor_dim[i]), int(model.sensor_adr[i])
+        if name == TIME:
+            raise EmotError(f"{origin}: a sensor is named 't', the name of the time terminal")
+        for k in range(dim):
+            channels.append(Channel(name if dim == 1 else f"{name}[{k}]", "sensor", name, k,
+                                    adr + k))
+    actuators = tuple(model.actuator(i).name or f"actuator{i}" for i in range(model.nu))
+    return Character(model, xml, tuple(channels), actuators, model.actuator_ctrlrange.copy())
+
+
+def _check_actuators(model: mujoco.MjModel, origin: str) -> None:
+    if model.nu == 0:
+        raise EmotError(f"{origin}: the model has no actuators; emot drives each joint with a "
+                        "<velocity> actuator (one gene per actuator)")
+    for i in range(model.nu):
+        name = model.actuator(i).name or f"actuator{i}"
+        gain, bias = model.actuator_gainprm[i], model.actuator_biasprm[i]
+        velocity = (model.actuator_gaintype[i] == mujoco.mjtGain.mjGAIN_FIXED
+                    and model.actuator_biastype[i] == mujoco.mjtBias.mjBIAS_AFFINE
+                    and model.actuator_dyntype[i] == mujoco.mjtDyn.mjDYN_NONE
+                    and bias[0] == 0 and bias[1] == 0 and bias[2] == -gain[0] and gain[0] > 0)
+        if not velocity:
+            raise EmotError(f"{origin}: actuator {name!r} is not a velocity actuator; emot's "
+                            "outputs are target velocities: use <velocity joint=... kv=...>")
+        if not model.actuator_ctrllimited[i]:
+            raise EmotError(f"{origin}: actuator {name!r} has no ctrlrange; give it one "
+                            "(the largest angular velocity the motor may demand)")
