@@ -6,7 +6,8 @@ import argparse
 import os
 import sys
 
-from emot.commands import gep_commands
+from emot.commands import evolve_commands, gep_commands
+from emot.run.evaluate import UserTaskError
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -14,6 +15,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="emot", description="Evolve the motion of physically simulated characters "
         "with Gene Expression Programming.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    evolve_commands.add_parsers(sub)
     gep_commands.add_parsers(sub)
     return parser
 
@@ -49,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(_protect_chromosome(argv))
     try:
         return int(args.handler(args) or 0)
-    except (ValueError, OSError) as exc:  # bad input: one line, no traceback
+    except (ValueError, OSError, UserTaskError) as exc:  # bad input: one line, no traceback
         if os.environ.get("EMOT_DEBUG"):
             raise
         print(f"emot: error: {exc}", file=sys.stderr)

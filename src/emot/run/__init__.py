@@ -1,0 +1,1 @@
+"""The evolution runner: configuration, the loop, checkpoints, run folders."""

@@ -1,0 +1,117 @@
+"""Run configuration: frozen dataclasses that round-trip through TOML.
+
+Defaults are the EMOT paper's Table 2: population 100, 50 generations, head 10, tournament 6,
+mutation 0.01, IS and RIS 0.1 with lengths 1-4, gene transposition 0.05, one-point 0.2,
+two-point 0.5, gene recombination 0.1, constant mutation 0.05, constant tuning 0.9,
+constants -6..6, functions + - * / IfNeg; the simulation (20 s at 0.01 s, 2000 slots) comes
+from the task and the character's model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import tomli_w
+
+from emot.errors import EmotError
+from emot.gep.algorithm import GepConfig
+
+EMOT_FUNCTIONS = ("add", "sub", "mul", "div", "ifneg")
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    task: str = "jumper"  # a packaged task or a path to a task file
+    character: str = ""  # "" means the task's own character
+    seed: int = 1
+    generations: int = 50
+    head: int = 10
+    functions: tuple[str, ...] = EMOT_FUNCTIONS
+    constants: int = 10  # random numerical constants per gene (GEP-RNC)
+    constant_range: tuple[float, float] = (-6.0, 6.0)
+    duration: float = 0.0  # seconds; 0 means the task's
+    frame_every: int = 0  # physics steps per recorded frame; 0 means the task's
+    control_interval: int = 1  # physics steps per control step
+    stop_fitness: float = 0.0  # stop when the best standardized fitness is at or below it
+    threads: int = 0  # physics threads; 0 means all cores
+    cache: bool = True  # reuse the simulation of an already simulated phenotype
+    gep: GepConfig = field(default_factory=GepConfig)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "functions", tuple(self.functions))
+        object.__setattr__(self, "constant_range", tuple(float(v) for v in self.constant_range))
+        check(self)
+
+
+def check(c: RunConfig) -> None:
+    if c.generations < 1:
+        raise EmotError(f"generations must be at least 1, not {c.generations}")
+    if c.duration < 0:
+        raise EmotError(f"duration must be positive (seconds), not {c.duration}")
+    if c.frame_every < 0 or c.control_interval < 1:
+        raise EmotError("frame_every must be >= 0 and control_interval >= 1")
+    if c.threads < 0:
+        raise EmotError(f"threads must be >= 0 (0: all cores), not {c.threads}")
+    if c.constants < 0:
+        raise EmotError(f"constants must be >= 0, not {c.constants}")
+
+
+def to_dict(c: RunConfig) -> dict[str, Any]:
+    def plain(v: Any) -> Any:
+        return list(v) if isinstance(v, tuple) else v
+
+    out = {k: plain(v) for k, v in dataclasses.asdict(c).items() if k != "gep"}
+    out["gep"] = {k: plain(v) for k, v in dataclasses.asdict(c.gep).items()}
+    return out
+
+
+def _fields(cls: type) -> set[str]:
+    return {f.name for f in dataclasses.fields(cls)}
+
+
+def from_dict(data: dict[str, Any], origin: str = "config") -> RunConfig:
+    data = dict(data)
+    gep = dict(data.pop("gep", {}))
+    for name, keys, cls in (("", data, RunConfig), ("gep.", gep, GepConfig)):
+        unknown = sorted(set(keys) - _fields(cls))
+        if unknown:
+            raise EmotError(f"{origin}: unknown setting {name}{unknown[0]}; known: "
+                            f"{', '.join(sorted(_fields(cls) - {'gep'}))}")
+    try:
+        return RunConfig(**data, gep=GepConfig(**gep))
+    except (TypeError, ValueError) as exc:
+        raise EmotError(f"{origin}: {exc}") from None
+
+
+def dumps(c: RunConfig) -> str:
+    return tomli_w.dumps(to_dict(c))
+
+
+def loads(text: str, origin: str = "config") -> RunConfig:
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise EmotError(f"{origin}: not valid TOML: {exc}") from None
+    return from_dict(data, origin)
+
+
+def load(path: Path) -> RunConfig:
+    try:
+        text = Path(path).read_text()
+    except OSError as exc:
+        raise EmotError(f"{path}: cannot read it ({exc.strerror})") from None
+    return loads(text, str(path))
+
+
+def replace(c: RunConfig, **changes: Any) -> RunConfig:
+    """A copy with top-level or `gep_`-prefixed changes (None values are ignored)."""
+    top = {k: v for k, v in changes.items() if v is not None and not k.startswith("gep_")}
+    gep = {k[4:]: v for k, v in changes.items() if v is not None and k.startswith("gep_")}
+    try:
+        return dataclasses.replace(c, **top, gep=dataclasses.replace(c.gep, **gep))
+    except ValueError as exc:
+        raise EmotError(str(exc)) from None

@@ -1,0 +1,129 @@
+"""A population's fitness: compile, simulate (once per new phenotype), measure, score.
+
+The phenotype cache: GEP offspring often express exactly the programs of an individual
+already simulated (non-coding regions, clones, the elite). Physics is deterministic and every
+simulation starts from the same state, so such an individual's measures are known; they are
+reused and only the score (which may depend on the generation) is recomputed.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from emot.gep.evaluate import evaluate_each
+from emot.gep.genome import GenomeSpec, Population
+from emot.gep.karva import Programs, compile_population, expressed_key
+from emot.sim.model import Character
+from emot.sim.rollout import Recording, Trace, rollout
+from emot.tasks.base import Context, Task, TaskTrace, check_fitness, check_measures
+
+
+@dataclass(frozen=True)
+class Simulation:
+    """How to simulate: steps, frames, threads, control interval."""
+
+    n_steps: int
+    frame_every: int
+    control_interval: int = 1
+    threads: int = 0
+
+
+@dataclass
+class Evaluation:
+    fitness: np.ndarray  # [P] standardized, inf for failed individuals
+    measures: dict[str, np.ndarray]  # [P, S]
+    status: np.ndarray  # [P, S]
+    simulated: int  # individuals simulated this generation
+    cache_hits: int
+
+
+def take_programs(programs: Programs, index: np.ndarray) -> Programs:
+    return Programs(programs.op[index], programs.arg[index], programs.value[index],
+                    programs.size[index])
+
+
+def simulate(character: Character, task: Task, programs: Programs, sim: Simulation,
+             fields: tuple[str, ...] | None = None) -> Trace:
+    """Every individual of `programs` in every scenario of the task (individual-major)."""
+    n_scen = len(task.scenarios)
+    batch_programs = take_programs(programs, np.repeat(np.arange(programs.shape[0]), n_scen))
+
+    def policy(inputs: np.ndarray, out: np.ndarray) -> None:
+        evaluate_each(batch_programs, inputs, out)
+
+    def setup(batch) -> None:
+        for name in {n for s in task.scenarios for n in s.site_pos}:
+            base = np.array(character.model.site(name).pos)
+            pos = np.array([s.site_pos.get(name, base) for s in task.scenarios], np.float64)
+            batch.site(name).pos = np.tile(pos, (programs.shape[0], 1))
+
+    needs_setup = any(s.site_pos for s in task.scenarios)
+    recording = Recording(tuple(fields or task.record), sim.frame_every)
+    return rollout(character, policy, batch_programs.shape[0], sim.n_steps, recording,
+                   sim.control_interval, sim.threads or None, setup if needs_setup else None)
+
+
+@dataclass
+class Evaluator:
+    task: Task
+    character: Character
+    spec: GenomeSpec
+    sim: Simulation
+    use_cache: bool = True
+    cache: dict[bytes, tuple[dict[str, np.ndarray], np.ndarray]] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.spec.n_genes != self.character.model.nu:
+            raise ValueError(f"{self.spec.n_genes} genes for {self.character.model.nu} "
+                             "actuators: one gene drives one actuator")
+
+    def evaluate(self, population: Population, context: Context) -> Evaluation:
+        programs = compile_population(self.spec, population)
+        keys = [expressed_key(programs, i) for i in range(population.size)]
+        cache = self.cache if self.use_cache else {}
+        first: dict[bytes, int] = {}
+        for i, k in enumerate(keys):
+            if k not in cache and k not in first:
+                first[k] = i
+        new = list(first.values())
+        if new:
+            self._simulate(take_programs(programs, np.array(new)), [keys[i] for i in new],
+                           cache, context.generation)
+        n_scen = len(self.task.scenarios)
+        rows = [cache[k] for k in keys]
+        names = list(rows[0][0])
+        measures = {n: np.concatenate([r[0][n] for r in rows]) for n in names}
+        status = np.concatenate([r[1] for r in rows])
+        try:
+            raw_fitness = self.task.standardized(measures, context)
+        except Exception as exc:
+            raise UserTaskError(f"task {self.task.name!r}, generation {context.generation}: "
+                                f"score() raised {type(exc).__name__}: {exc}") from exc
+        fitness = check_fitness(self.task, raw_fitness, status == 0, context.generation)
+        fitness = fitness.reshape(-1, n_scen).mean(axis=1)
+        if not self.use_cache:
+            cache.clear()
+        return Evaluation(fitness, {n: v.reshape(-1, n_scen) for n, v in measures.items()},
+                          status.reshape(-1, n_scen), len(new), population.size - len(new))
+
+    def _simulate(self, programs: Programs, keys: list[bytes], cache: dict,
+                  generation: int) -> None:
+        n_scen = len(self.task.scenarios)
+        trace = simulate(self.character, self.task, programs, self.sim)
+        view = TaskTrace(self.character, trace, self.task.scenarios, programs.shape[0])
+        try:
+            raw = self.task.measure(view)
+        except Exception as exc:
+            raise UserTaskError(f"task {self.task.name!r}, generation {generation}: measure() "
+                                f"raised {type(exc).__name__}: {exc}") from exc
+        measures = check_measures(self.task, raw, programs.shape[0] * n_scen, generation)
+        for i, key in enumerate(keys):
+            rows = slice(i * n_scen, (i + 1) * n_scen)
+            cache[key] = ({n: v[rows].copy() for n, v in measures.items()},
+                          trace.status[rows].copy())
+
+
+class UserTaskError(RuntimeError):
+    """The user's task code failed; the message names the task and the generation."""

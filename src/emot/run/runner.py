@@ -1,0 +1,244 @@
+"""The evolution loop: ask -> simulate -> measure -> score -> tell, with a run folder.
+
+Run folder: config.toml (resolved; `emot evolve --config` reproduces the run), model.xml
+(exactly what was simulated), log.jsonl (one line per generation), checkpoint/state.npz
+(written atomically after every generation), best.json (the portable controller) and
+trajectory.npz (the best individual's motion) at the end.
+
+Generations are numbered from 1 in the log and in the phase sqrt(p / P); the checkpoint holds
+the population still to be evaluated, so resuming continues exactly where the run stopped.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from emot.errors import EmotError
+from emot.gep.algorithm import Engine, GepState
+from emot.gep.fitness import adjusted, normalized
+from emot.gep.genome import GenomeSpec, Population
+from emot.run import checkpoint, config as cfg, controller
+from emot.run.evaluate import Evaluation, Evaluator, Simulation, simulate
+from emot.sim.model import Character, from_xml, load
+from emot.tasks.base import Context, Task
+from emot.tasks.loader import load_task
+
+Hook = Callable[[dict[str, Any]], None]
+
+
+@dataclass
+class Run:
+    """Everything a run needs, built from its config and model."""
+
+    folder: Path
+    config: cfg.RunConfig
+    task: Task
+    character: Character
+    engine: Engine
+    sim: Simulation
+    evaluator: Evaluator = field(init=False)
+
+    def __post_init__(self) -> None:
+        self.evaluator = Evaluator(self.task, self.character, self.engine.spec, self.sim,
+                                   self.config.cache)
+
+    @property
+    def duration(self) -> float:
+        return self.sim.n_steps * float(self.character.model.opt.timestep)
+
+
+@dataclass
+class RunResult:
+    folder: Path
+    best: dict[str, Any]
+    log: list[dict[str, Any]]
+    finished: bool = True
+
+    @property
+    def best_fitness(self) -> float:
+        return float(self.best["fitness"]["standardized"])
+
+
+def build(folder: Path, config: cfg.RunConfig, xml: str | None = None) -> Run:
+    task = load_task(config.task)
+    character = load(config.character or task.character) if xml is None else None
+    xml = character.xml if xml is None else xml
+    character = from_xml(xml, str(folder / "model.xml"))  # exactly what is simulated
+    spec = GenomeSpec(config.functions, character.terminals, head=config.head,
+                      n_genes=character.model.nu, n_constants=config.constants,
+                      constant_range=config.constant_range)
+    duration = config.duration or task.duration
+    n_steps = int(round(duration / character.model.opt.timestep))
+    if n_steps < 1:
+        raise EmotError(f"duration {duration} s is shorter than one timestep")
+    sim = Simulation(n_steps, config.frame_every or task.frame_every, config.control_interval,
+                     config.threads)
+    return Run(folder, config, task, character, Engine(spec, config.gep), sim)
+
+
+def prepare_folder(folder: Path, force: bool) -> None:
+    if folder.exists() and any(folder.iterdir()):
+        if not force:
+            raise EmotError(f"{folder} already holds a run; use `emot resume {folder}` to "
+                            "continue it, --force to replace it, or --out for a new folder")
+        if not (folder / "config.toml").exists():
+            raise EmotError(f"{folder} is not empty and is not a run folder; --force only "
+                            "replaces run folders")
+        shutil.rmtree(folder)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / ".write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as exc:
+        raise EmotError(f"cannot write to {folder}: {exc.strerror}") from None
+
+
+def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
+           hooks: tuple[Hook, ...] = ()) -> RunResult:
+    """Start a run in `folder` and evolve to the end."""
+    folder = Path(folder)
+    run = build(folder, config)  # fail on bad input before touching the folder
+    prepare_folder(folder, force)
+    (folder / "config.toml").write_text(cfg.dumps(config))
+    (folder / "model.xml").write_text(run.character.xml)
+    (folder / "log.jsonl").write_text("")
+    rng = np.random.default_rng(config.seed)
+    state = run.engine.init(rng)
+    checkpoint.write(folder / "checkpoint", checkpoint.Checkpoint(
+        state, rng.bit_generator.state, None))
+    return _loop(run, state, rng, hooks)
+
+
+def resume(folder: Path, hooks: tuple[Hook, ...] = ()) -> RunResult:
+    """Continue a run from its last checkpoint."""
+    folder = Path(folder)
+    if not (folder / "config.toml").exists():
+        raise EmotError(f"{folder} is not a run folder (no config.toml)")
+    config = cfg.load(folder / "config.toml")
+    run = build(folder, config, (folder / "model.xml").read_text())
+    ck = checkpoint.read(folder / "checkpoint")
+    if ck.state.population.genes.shape[1:] != (run.engine.spec.n_genes,
+                                               run.engine.spec.gene_length):
+        raise EmotError(f"{folder}: the checkpoint does not fit the run's config (genome "
+                        f"shape {ck.state.population.genes.shape[1:]})")
+    _restore_log(folder, ck)
+    rng = np.random.default_rng()
+    rng.bit_generator.state = ck.rng_state
+    return _loop(run, ck.state, rng, hooks)
+
+
+def _restore_log(folder: Path, ck: checkpoint.Checkpoint) -> None:
+    """Keep the log lines the checkpoint covers (a kill may leave one more or one fewer)."""
+    path = folder / "log.jsonl"
+    lines = [json.loads(x) for x in path.read_text().splitlines() if x.strip()] \
+        if path.exists() else []
+    kept = [x for x in lines if x["generation"] < ck.state.generation]
+    if ck.last_log is not None and (not kept or kept[-1]["generation"] < ck.state.generation):
+        kept.append(ck.last_log)
+    path.write_text("".join(json.dumps(x) + "\n" for x in kept))
+
+
+def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook, ...]
+          ) -> RunResult:
+    generations = run.config.generations
+    while True:
+        start = time.perf_counter()
+        context = Context(state.generation + 1, generations)
+        pop = run.engine.ask(state)
+        ev = run.evaluator.evaluate(pop, context)
+        line = log_line(run, context, ev, time.perf_counter() - start)
+        best = int(np.argmin(ev.fitness))
+        last = context.generation >= generations
+        if last or ev.fitness[best] <= run.config.stop_fitness:
+            _append_log(run.folder, line)
+            for hook in hooks:
+                hook(line)
+            return finish(run, pop.take(np.array([best])), ev, best)
+        state = run.engine.tell(rng, state, ev.fitness)
+        checkpoint.write(run.folder / "checkpoint", checkpoint.Checkpoint(
+            state, rng.bit_generator.state, line))
+        _append_log(run.folder, line)
+        for hook in hooks:
+            hook(line)
+
+
+def _append_log(folder: Path, line: dict[str, Any]) -> None:
+    with open(folder / "log.jsonl", "a") as fh:
+        fh.write(json.dumps(line) + "\n")
+
+
+def log_line(run: Run, context: Context, ev: Evaluation, wall: float) -> dict[str, Any]:
+    std = ev.fitness
+    finite = np.isfinite(std)
+    adj = adjusted(std)
+    norm = normalized(adj)
+    best = int(np.argmin(std))
+    success = run.task.success(_mean_measures(ev, best)) if run.task.success else None
+    return {
+        "generation": context.generation,
+        "best": float(std[best]),
+        "mean": float(std[finite].mean()) if finite.any() else None,
+        "median": float(np.median(std[finite])) if finite.any() else None,
+        "best_adjusted": float(adj[best]),
+        "mean_adjusted": float(adj.mean()),
+        "best_normalized": float(norm[best]),
+        "flagged": int((ev.status != 0).any(axis=1).sum()),
+        "simulated": ev.simulated,
+        "cache_hits": ev.cache_hits,
+        "best_success": None if success is None else bool(np.all(success)),
+        "best_measures": {k: float(v) for k, v in _mean_measures(ev, best).items()},
+        "phase": context.phase,
+        "wall_s": wall,
+    }
+
+
+def _mean_measures(ev: Evaluation, i: int) -> dict[str, np.ndarray]:
+    return {k: np.asarray(v[i].mean()) for k, v in ev.measures.items()}
+
+
+def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
+    """Write best.json and trajectory.npz; return the result."""
+    measures = {k: float(v) for k, v in _mean_measures(ev, index).items()}
+    success = run.task.success(_mean_measures(ev, index)) if run.task.success else None
+    fitness = {"standardized": float(ev.fitness[index]),
+               "adjusted": float(adjusted(ev.fitness[index:index + 1])[0]),
+               "measures": measures,
+               "success": None if success is None else bool(np.all(success))}
+    content = controller.controller_dict(
+        run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
+        run.sim.control_interval, run.duration, fitness)
+    controller.write(run.folder / "best.json", content)
+    write_trajectory(run, best)
+    log = [json.loads(x) for x in (run.folder / "log.jsonl").read_text().splitlines()]
+    return RunResult(run.folder, content, log)
+
+
+def write_trajectory(run: Run, best: Population) -> None:
+    from emot.gep.karva import compile_population
+
+    programs = compile_population(run.engine.spec, best)
+    trace = simulate(run.character, run.task, programs, run.sim,
+                     fields=("qpos", "qvel", "xpos", "xquat", "sensordata"))
+    m = run.character.model
+    tmp = run.folder / "trajectory.npz.tmp"
+    with open(tmp, "wb") as fh:
+        np.savez(fh, time=trace.time, **{k: v[0] for k, v in trace.data.items()},
+                 body_names=np.array([m.body(i).name for i in range(m.nbody)]))
+    tmp.replace(run.folder / "trajectory.npz")
+
+
+def load_run(folder: Path) -> RunResult:
+    """A finished run's best controller and log."""
+    folder = Path(folder)
+    best = controller.read(folder / "best.json")
+    log = [json.loads(x) for x in (folder / "log.jsonl").read_text().splitlines() if x]
+    return RunResult(folder, best, log)

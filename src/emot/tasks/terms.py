@@ -1,0 +1,76 @@
+"""Reusable terms of a fitness, vectorized over simulations (arrays `[N, F, ...]` -> `[N]`).
+
+Each is small and says exactly what it measures, so a task reads like its description.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def clamp(x: np.ndarray, lo: float = 0.0, hi: float = 1.0) -> np.ndarray:
+    return np.clip(x, lo, hi)
+
+
+def phase(generation: int, max_generations: int) -> float:
+    """EMOT eq. (5): sqrt(p / P), the weight of style as evolution goes on."""
+    return float(np.sqrt(generation / max_generations))
+
+
+def distance(a: np.ndarray, b: np.ndarray, horizontal: bool = True) -> np.ndarray:
+    """Euclidean distance over the last axis (x, y only when `horizontal`)."""
+    d = np.asarray(a) - np.asarray(b)
+    if horizontal:
+        d = d[..., :2]
+    return np.sqrt(np.sum(d * d, axis=-1))
+
+
+def normalized_distance(position: np.ndarray, target: np.ndarray, horizontal: bool = True
+                        ) -> np.ndarray:
+    """Final distance to the target divided by the initial distance.
+
+    `position` is `[N, F, 3]`, `target` `[N, 3]`; 0 means on the target, 1 means no closer.
+    """
+    start = distance(position[:, 0], target, horizontal)
+    end = distance(position[:, -1], target, horizontal)
+    return end / np.maximum(start, 1e-9)
+
+
+def contact_frames(contact: np.ndarray) -> np.ndarray:
+    """Number of frames with contact, from a contact sensor `[N, F, k]` (data="found")."""
+    return np.sum(np.asarray(contact).reshape(contact.shape[0], contact.shape[1], -1)[:, :, 0]
+                  > 0, axis=1).astype(np.float64)
+
+
+def collisions(contact: np.ndarray) -> np.ndarray:
+    """Number of collisions: frames where the contact sensor goes from no contact to contact
+    (a contact present at the start counts as one)."""
+    found = np.asarray(contact).reshape(contact.shape[0], contact.shape[1], -1)[:, :, 0] > 0
+    onsets = found[:, 1:] & ~found[:, :-1]
+    return (onsets.sum(axis=1) + found[:, 0]).astype(np.float64)
+
+
+def idleness(position: np.ndarray, time: np.ndarray, duration: float,
+             threshold: float = 0.05) -> np.ndarray:
+    """Time before the body first moves `threshold` metres (horizontally) from where it
+    started, as a fraction of the duration: 1 if it never moves."""
+    moved = distance(position, position[:, :1], horizontal=True) > threshold  # [N, F]
+    first = np.where(moved.any(axis=1), moved.argmax(axis=1), position.shape[1] - 1)
+    return np.asarray(time)[first] / duration
+
+
+def angle_sum(angles: np.ndarray) -> np.ndarray:
+    """Mean |joint angle| (rad) at the final frame: 0 in the neutral pose (all angles 0)."""
+    return np.mean(np.abs(angles[:, -1]), axis=-1)
+
+
+def velocity_sum(speeds: np.ndarray, time: np.ndarray, window: float = 1.0,
+                 linear: np.ndarray | None = None) -> np.ndarray:
+    """Mean motion over the final `window` seconds: mean |joint speed| (rad/s), plus the
+    body's linear speed (m/s) when `linear` `[N, F, 3]` is given. 0 means standing still."""
+    time = np.asarray(time)
+    last = time >= time[-1] - window + 1e-12
+    motion = np.mean(np.abs(speeds[:, last]), axis=(1, 2))
+    if linear is not None:
+        motion = motion + np.mean(np.linalg.norm(linear[:, last], axis=-1), axis=1)
+    return motion
