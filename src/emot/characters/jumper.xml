@@ -1,7 +1,8 @@
 <!-- Jumper (EMOT §4.1, Fig. 5): a base, a bearing that turns in the plane of the base, a leg in
      two parts moving vertically and a head that moves right and left; four hinge joints k0..k3,
      each driven by a velocity motor with a force limit (an ODE angular motor's equivalent).
-     A Luxo-style hopping lamp: light base, strong fast motors (see DESIGN, Performance facts).
+     A Luxo-style hopping lamp: strong fast motors, a wide base (0.4 m, 5 kg) that
+     resists tipping over (measured: benchmarks/RESULTS.md, "Jumper design").
      Terminals are the <sensor> channels below; outputs are the <velocity> actuators, in order. -->
 <mujoco model="jumper">
   <compiler angle="radian" autolimits="true"/>
@@ -43,16 +44,16 @@
 
     <body name="base" pos="0 0 0.03">
       <freejoint name="root"/>
-      <geom name="base" type="box" size="0.15 0.15 0.03" mass="1" material="body"/>
+      <geom name="base" type="box" size="0.2 0.2 0.03" mass="5" material="body"/>
       <body name="bearing" pos="0 0 0.045">
         <joint name="k0" axis="0 0 1"/>
         <geom name="bearing" type="cylinder" size="0.07 0.015" mass="0.2" material="joint"/>
         <body name="leg_lower" pos="0 0 0.015" euler="0 0.7 0">
-          <joint name="k1" axis="0 1 0" range="-1.4 1.4"/>
+          <joint name="k1" axis="0 1 0" range="-0.7 0.7"/>
           <geom name="leg_lower" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                 mass="0.5" material="body"/>
           <body name="leg_upper" pos="0 0 0.33" euler="0 -1.4 0">
-            <joint name="k2" axis="0 1 0" range="-2.6 2.6"/>
+            <joint name="k2" axis="0 1 0" range="-1.3 1.3"/>
             <geom name="leg_upper" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                   mass="0.5" material="body"/>
             <body name="head" pos="0 0 0.33" euler="0 0.7 0">
@@ -88,6 +89,8 @@
     <jointvel name="v3" joint="k3"/>
     <framepos name="base_pos" objtype="body" objname="base"/>
     <framelinvel name="base_vel" objtype="body" objname="base"/>
+    <!-- which way is up for the base: (0, 0, 1) standing, tilted when it tips over -->
+    <framezaxis name="base_up" objtype="body" objname="base"/>
     <!-- where the target is, seen from the bearing (which sets the direction of a jump) -->
     <framepos name="target" objtype="site" objname="target" reftype="body" refname="bearing"/>
     <contact name="head_hit" body1="head" body2="world" data="found" reduce="mindist"/>

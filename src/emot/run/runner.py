@@ -67,8 +67,9 @@ class RunResult:
         return float(self.best["fitness"]["standardized"])
 
 
-def build(folder: Path, config: cfg.RunConfig, xml: str | None = None) -> Run:
-    task = load_task(config.task)
+def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
+          task: Task | None = None) -> Run:
+    task = task or load_task(config.task)
     character = load(config.character or task.character) if xml is None else None
     xml = character.xml if xml is None else xml
     character = from_xml(xml, str(folder / "model.xml"))  # exactly what is simulated
@@ -103,10 +104,10 @@ def prepare_folder(folder: Path, force: bool) -> None:
 
 
 def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
-           hooks: tuple[Hook, ...] = ()) -> RunResult:
-    """Start a run in `folder` and evolve to the end."""
+           hooks: tuple[Hook, ...] = (), task: Task | None = None) -> RunResult:
+    """Start a run in `folder` and evolve to the end (`task` overrides `config.task`)."""
     folder = Path(folder)
-    run = build(folder, config)  # fail on bad input before touching the folder
+    run = build(folder, config, task=task)  # fail on bad input before touching the folder
     prepare_folder(folder, force)
     (folder / "config.toml").write_text(cfg.dumps(config))
     (folder / "model.xml").write_text(run.character.xml)
@@ -118,13 +119,14 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
     return _loop(run, state, rng, hooks)
 
 
-def resume(folder: Path, hooks: tuple[Hook, ...] = ()) -> RunResult:
-    """Continue a run from its last checkpoint."""
+def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None
+           ) -> RunResult:
+    """Continue a run from its last checkpoint (pass `task` if it was given as an object)."""
     folder = Path(folder)
     if not (folder / "config.toml").exists():
         raise EmotError(f"{folder} is not a run folder (no config.toml)")
     config = cfg.load(folder / "config.toml")
-    run = build(folder, config, (folder / "model.xml").read_text())
+    run = build(folder, config, (folder / "model.xml").read_text(), task)
     ck = checkpoint.read(folder / "checkpoint")
     if ck.state.population.genes.shape[1:] != (run.engine.spec.n_genes,
                                                run.engine.spec.gene_length):

@@ -110,7 +110,8 @@ class _Loop:
         self.status = np.zeros(n_sim, np.int8)
         self.failed_step = np.full(n_sim, -1, np.int64)
         self.ids: np.ndarray | None = None  # None: all alive
-        self.warning_count = self._warning_count()
+        # Counters start at 0 after reset; a warning raised by the setup counts at step 0.
+        self.warning_count = np.zeros(n_sim, np.int64)
         self.dt = float(character.model.opt.timestep)
         self.clock = float(self.time[0])
 

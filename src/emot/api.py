@@ -1,0 +1,38 @@
+"""The curated Python API: evolve, resume, load_run."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from emot.run import config as cfg, runner
+from emot.run.runner import Hook, RunResult
+from emot.tasks.base import Task
+
+
+def evolve(task: str | Task = "jumper", out: str | Path | None = None, *,
+           config: cfg.RunConfig | None = None, force: bool = False,
+           hooks: tuple[Hook, ...] = (), **overrides: Any) -> RunResult:
+    """Evolve a controller and write a run folder; returns the result.
+
+    `task` is a packaged task (`"jumper"`, `"madzia"`), a path to a task file, or a `Task`.
+    `overrides` are RunConfig fields (`generations=20`, `seed=3`) or GepConfig fields with a
+    `gep_` prefix (`gep_population_size=50`).
+    """
+    base = config or cfg.RunConfig()
+    name = task.name if isinstance(task, Task) else str(task)
+    config = cfg.replace(base, task=name, **overrides)
+    folder = Path(out) if out is not None else Path("runs") / f"{Path(name).stem}-seed{config.seed}"
+    return runner.evolve(config, folder, force=force, hooks=hooks,
+                         task=task if isinstance(task, Task) else None)
+
+
+def resume(folder: str | Path, task: Task | None = None, hooks: tuple[Hook, ...] = ()
+           ) -> RunResult:
+    """Continue an interrupted run from its last checkpoint."""
+    return runner.resume(Path(folder), hooks=hooks, task=task)
+
+
+def load_run(folder: str | Path) -> RunResult:
+    """A finished run: its best controller (best.json content) and its log."""
+    return runner.load_run(Path(folder))

@@ -1,0 +1,157 @@
+"""The runner: run folders, exact resume, determinism, the portable controller, user tasks."""
+
+import json
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from emot.errors import EmotError
+from emot.gep.algorithm import GepConfig
+from emot.run import config as cfg, controller, runner
+from emot.run.evaluate import UserTaskError
+from emot.sim.model import from_xml
+
+TINY = cfg.RunConfig(generations=4, duration=0.5, head=5, gep=GepConfig(population_size=10))
+
+
+def strip(log):
+    """Log lines without what depends on the machine or on the process's phenotype cache."""
+    return [{k: v for k, v in line.items() if k not in ("wall_s", "simulated", "cache_hits")}
+            for line in log]
+
+
+def test_run_folder(tmp_path):
+    result = runner.evolve(TINY, tmp_path / "run")
+    folder = tmp_path / "run"
+    for name in ("config.toml", "model.xml", "log.jsonl", "checkpoint/state.npz",
+                 "best.json", "trajectory.npz"):
+        assert (folder / name).exists(), name
+    assert [x["generation"] for x in result.log] == [1, 2, 3, 4]
+    best = json.loads((folder / "best.json").read_text())
+    assert best["format"] == "emot-controller/1" and best["model"] == "model.xml"
+    assert [g["actuator"] for g in best["genes"]] == ["k0", "k1", "k2", "k3"]
+    assert best["terminals"]["t"] == {"kind": "time"}
+    assert best["terminals"]["k0"] == {"kind": "sensor", "sensor": "k0", "index": 0}
+    assert set(best["functions"]) == {"add", "sub", "mul", "div", "ifneg"}
+    traj = np.load(folder / "trajectory.npz")
+    m = from_xml((folder / "model.xml").read_text()).model
+    assert traj["qpos"].shape == (51, m.nq) and traj["xpos"].shape == (51, m.nbody, 3)
+    assert traj["xquat"].shape == (51, m.nbody, 4) and traj["time"][0] == 0.0
+    assert cfg.load(folder / "config.toml") == TINY
+
+
+def test_config_round_trips_through_toml():
+    c = cfg.replace(TINY, seed=9, gep_mutation=0.2)
+    assert cfg.loads(cfg.dumps(c)) == c
+    with pytest.raises(EmotError, match="unknown setting gep.mutatoin"):
+        cfg.loads('[gep]\nmutatoin = 0.1\n')
+    with pytest.raises(EmotError, match="not valid TOML"):
+        cfg.loads("generations = ")
+    with pytest.raises(EmotError, match="population size"):
+        cfg.loads("[gep]\npopulation_size = 1\n")
+
+
+def test_resume_is_exact(tmp_path):
+    straight = runner.evolve(TINY, tmp_path / "a")
+
+    def stop_after_two(line):
+        if line["generation"] == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(TINY, tmp_path / "b", hooks=(stop_after_two,))
+    resumed = runner.resume(tmp_path / "b")
+    assert resumed.best == straight.best
+    assert strip(resumed.log) == strip(straight.log)
+
+
+@pytest.mark.parametrize("change", [{"threads": 1}, {"cache": False}])
+def test_same_seed_same_best_with_threads_and_cache(tmp_path, change):
+    a = runner.evolve(cfg.replace(TINY, threads=2), tmp_path / "a")
+    b = runner.evolve(cfg.replace(TINY, **change), tmp_path / "b")
+    assert a.best == b.best
+
+
+def test_portable_controller_replays_the_trajectory(tmp_path):
+    runner.evolve(cfg.replace(TINY, duration=1.0), tmp_path / "run")
+    folder = tmp_path / "run"
+    model = mujoco.MjModel.from_xml_path(str(folder / "model.xml"))  # the file only
+    content = controller.read(folder / "best.json")
+    ctl = controller.PortableController(content, model)
+    data = mujoco.MjData(model)
+    mujoco.mj_resetData(model, data)
+    mujoco.mj_forward(model, data)
+    qpos = [data.qpos.copy()]
+    for _ in range(round(content["duration"] / content["timestep"])):
+        ctl.control(data)
+        for _ in range(content["control_interval"]):
+            mujoco.mj_step(model, data)
+            mujoco.mj_forward(model, data)
+        qpos.append(data.qpos.copy())
+    assert np.array_equal(np.array(qpos), np.load(folder / "trajectory.npz")["qpos"])
+
+
+def test_existing_folder_is_refused_and_kept(tmp_path):
+    folder = tmp_path / "run"
+    folder.mkdir()
+    (folder / "precious.txt").write_text("keep me")
+    with pytest.raises(EmotError, match="already holds a run"):
+        runner.evolve(TINY, folder)
+    with pytest.raises(EmotError, match="not a run folder"):
+        runner.evolve(TINY, folder, force=True)
+    assert (folder / "precious.txt").read_text() == "keep me"
+
+
+def test_controller_file_of_another_format(tmp_path):
+    path = tmp_path / "best.json"
+    path.write_text(json.dumps({"format": "emot-controller/99"}))
+    with pytest.raises(EmotError, match="emot-controller/1"):
+        controller.read(path)
+
+
+def test_expressions_are_parsed_not_executed():
+    with pytest.raises(EmotError, match="not allowed"):
+        controller.parse_expression("__import__('os').system('x')", {"add"}, {"a"})
+    with pytest.raises(EmotError, match="not a terminal"):
+        controller.parse_expression("b + 1", {"add"}, {"a"})
+    f = controller.parse_expression("div(a, 2.0) - -x[1]", {"div"}, {"a", "x[1]"})
+    assert f({"a": 3.0, "x[1]": 1.0}) == 2.5
+
+
+USER_TASK = '''
+import numpy as np
+from emot import Task
+from emot.tasks import terms
+
+def measure(trace):
+    {body}
+
+TASK = Task(name="reach", character="{character}", measure=measure, duration=0.3)
+'''
+
+
+def user_task(tmp_path: Path, body: str, character: str = "jumper") -> Path:
+    path = tmp_path / "my_task.py"
+    path.write_text(USER_TASK.format(body=body, character=character))
+    return path
+
+
+def test_user_task_file(tmp_path):
+    path = user_task(tmp_path, 'return {"height": np.abs(trace.sensor("base_pos")[:, -1, 2])}')
+    result = runner.evolve(cfg.replace(TINY, task=str(path)), tmp_path / "run")
+    assert set(result.best["fitness"]["measures"]) == {"height"}
+
+
+@pytest.mark.parametrize("body,message", [
+    ('raise RuntimeError("oops")', "measure\\(\\) raised RuntimeError: oops"),
+    ('return {"d": np.zeros(3)}', "shape \\(3,\\)"),
+    ('return {"d": np.full(len(trace.status), np.nan)}', "NaN"),
+])
+def test_user_task_errors_name_task_and_generation(tmp_path, body, message):
+    path = user_task(tmp_path, body)
+    with pytest.raises((EmotError, UserTaskError), match=message) as info:
+        runner.evolve(cfg.replace(TINY, task=str(path)), tmp_path / "run")
+    assert "task 'reach', generation 1" in str(info.value)
+    assert (tmp_path / "run" / "checkpoint" / "state.npz").exists()
