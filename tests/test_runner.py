@@ -9,7 +9,8 @@ import pytest
 
 from emot.errors import EmotError
 from emot.gep.algorithm import GepConfig
-from emot.run import config as cfg, controller, runner
+from emot.run import config as cfg
+from emot.run import controller, runner
 from emot.run.evaluate import UserTaskError
 from emot.sim.model import from_xml
 
@@ -45,7 +46,7 @@ def test_run_folder(tmp_path):
 def test_config_round_trips_through_toml():
     c = cfg.replace(TINY, seed=9, gep_mutation=0.2)
     assert cfg.loads(cfg.dumps(c)) == c
-    with pytest.raises(EmotError, match="unknown setting gep.mutatoin"):
+    with pytest.raises(EmotError, match=r"unknown setting gep\.mutatoin"):
         cfg.loads('[gep]\nmutatoin = 0.1\n')
     with pytest.raises(EmotError, match="not valid TOML"):
         cfg.loads("generations = ")

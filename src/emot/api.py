@@ -5,7 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from emot.run import config as cfg, runner
+from emot.run import config as cfg
+from emot.run import runner
 from emot.run.runner import Hook, RunResult
 from emot.tasks.base import Task
 

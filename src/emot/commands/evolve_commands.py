@@ -8,7 +8,8 @@ from pathlib import Path
 from typing import Any
 
 from emot.errors import EmotError
-from emot.run import config as cfg, runner
+from emot.run import config as cfg
+from emot.run import runner
 from emot.tasks.loader import PACKAGED
 
 
@@ -120,8 +121,8 @@ class Progress:
 
     def __enter__(self) -> Progress:
         if not self.quiet and sys.stderr.isatty():
-            from rich.progress import (BarColumn, MofNCompleteColumn, Progress as Bar,
-                                       TextColumn, TimeRemainingColumn)
+            from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
+            from rich.progress import Progress as Bar
             self.bar = Bar(TextColumn("generation"), MofNCompleteColumn(), BarColumn(),
                            TextColumn("{task.fields[status]}"), TimeRemainingColumn(),
                            transient=False)

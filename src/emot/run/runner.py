@@ -25,7 +25,8 @@ from emot.errors import EmotError
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population
-from emot.run import checkpoint, config as cfg, controller
+from emot.run import checkpoint, controller
+from emot.run import config as cfg
 from emot.run.evaluate import Evaluation, Evaluator, Simulation, simulate
 from emot.sim.model import Character, from_xml, load
 from emot.tasks.base import Context, Task
@@ -77,7 +78,7 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
                       n_genes=character.model.nu, n_constants=config.constants,
                       constant_range=config.constant_range)
     duration = config.duration or task.duration
-    n_steps = int(round(duration / character.model.opt.timestep))
+    n_steps = round(duration / character.model.opt.timestep)
     if n_steps < 1:
         raise EmotError(f"duration {duration} s is shorter than one timestep")
     sim = Simulation(n_steps, config.frame_every or task.frame_every, config.control_interval,

@@ -1,0 +1,82 @@
+"""`emot evolve` / `emot resume` through the real console script."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+QUICK = ["--population", "6", "--generations", "2", "--duration", "0.3", "--quiet"]
+
+
+def emot(*args, cwd=None):
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def test_evolve_madzia_end_to_end(tmp_path):
+    code, out, err = emot("evolve", "madzia", *QUICK, "--out", tmp_path / "m")
+    assert code == 0, err
+    assert "best fitness" in out and "leg1_yaw =" in out
+    best = json.loads((tmp_path / "m" / "best.json").read_text())
+    assert len(best["genes"]) == 12
+
+
+def test_evolve_then_config_reproduces(tmp_path):
+    code, _, err = emot("evolve", "jumper", *QUICK, "--seed", "4", "--out", tmp_path / "a")
+    assert code == 0, err
+    code, _, err = emot("evolve", "--config", tmp_path / "a" / "config.toml", "--quiet",
+                        "--out", tmp_path / "b")
+    assert code == 0, err
+    a, b = ((tmp_path / x / "best.json").read_text() for x in "ab")
+    assert a == b
+
+
+def test_own_character_and_task(tmp_path):
+    from emot.sim.model import character_path
+
+    xml = character_path("jumper").read_text()
+    (tmp_path / "lamp.xml").write_text(xml)
+    (tmp_path / "stand.py").write_text(
+        "from emot import Task\n"
+        "def measure(trace):\n"
+        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
+        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
+    code, out, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
+                          *QUICK, "--out", tmp_path / "run")
+    assert code == 0, err
+    assert "tilt" in out
+
+
+@pytest.mark.parametrize("args,message", [
+    (["spider"], "no character 'spider'"),
+    (["jumper", "--population", "1"], "population size must be at least 2"),
+    (["jumper", "--generations", "0"], "generations must be at least 1"),
+    (["jumper", "--head", "0"], "head length must be at least 1"),
+    (["jumper", "--duration", "-1"], "duration must be positive"),
+    (["jumper", "--task", "nope.py"], "no task"),
+])
+def test_bad_input_is_one_line(tmp_path, args, message):
+    code, _, err = emot("evolve", *args, "--quiet", "--out", tmp_path / "r")
+    assert code == 2, err
+    assert message in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "r").exists()
+
+
+def test_existing_run_is_not_overwritten(tmp_path):
+    code, _, err = emot("evolve", "jumper", *QUICK, "--out", tmp_path / "r")
+    assert code == 0, err
+    before = (tmp_path / "r" / "best.json").read_text()
+    code, _, err = emot("evolve", "jumper", *QUICK, "--seed", "9", "--out", tmp_path / "r")
+    assert code == 2 and "already holds a run" in err
+    assert (tmp_path / "r" / "best.json").read_text() == before
+    code, _, err = emot("resume", tmp_path / "r")
+    assert code == 2 and "finished" in err
+
+
+def test_malformed_config(tmp_path):
+    bad = tmp_path / "c.toml"
+    bad.write_text("generations = [\n")
+    code, _, err = emot("evolve", "--config", bad, "--quiet", "--out", tmp_path / "r")
+    assert code == 2 and "not valid TOML" in err
