@@ -105,3 +105,31 @@ def test_wrong_fitness_shape_is_refused():
     rng = np.random.default_rng(0)
     with pytest.raises(ValueError, match="shape"):
         engine.tell(rng, engine.init(rng), np.zeros(29))
+
+
+def test_fused_regression_fitness_equals_the_stepwise_path():
+    from emot.gep.genome import random_population
+    from emot.gep.regression import raw_fitness, raw_fitness_stepwise
+
+    for constants, link in ((0, "add"), (5, "mul")):
+        spec = GenomeSpec(("add", "sub", "mul", "div", "sqrt", "ifneg"), ("a",), head=5,
+                          n_genes=3, n_constants=constants)
+        engine = Engine(spec, GepConfig(population_size=50))
+        pop = random_population(np.random.default_rng(constants), spec, 50)
+        problem = RegressionProblem(SR[:, :1], SR[:, 1], link=link)
+        assert np.array_equal(raw_fitness(engine, pop, problem),
+                              raw_fitness_stepwise(engine, pop, problem))
+
+
+@pytest.mark.parametrize("selection_kind", ["roulette", "tournament"])
+def test_fused_tell_equals_the_kernels_one_by_one(selection_kind):
+    engine = sr_engine(selection=selection_kind, elites=2)
+    rng = np.random.default_rng(5)
+    state = engine.init(rng)
+    for _ in range(5):
+        std = rng.random(30) * 10
+        a = engine.tell(np.random.default_rng(1), state, std)
+        b = engine.tell_stepwise(np.random.default_rng(1), state, std)
+        for f in ("genes", "dc", "constants"):
+            assert np.array_equal(getattr(a.population, f), getattr(b.population, f))
+        state = a

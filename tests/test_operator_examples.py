@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from emot.gep.recombination import cross_flat
+from emot.gep.genome import Population
+from emot.gep.recombination import cross_flat, exchange_gene, recombine_at
 from emot.gep.transposition import insert_is, insert_ris, move_gene_first
 from emot.gep.written import parse_written, spec_for_written, to_written
 
@@ -58,6 +59,11 @@ def test_gene_transposition():
     assert to_written(spec, out) == "-QQ/aaabb*a-*abbabQ+abababb"
 
 
+def population(genes_list):
+    g = np.stack(genes_list)
+    return Population(g, np.zeros((*g.shape[:2], 0), np.int16), np.zeros((*g.shape[:2], 0)))
+
+
 @pytest.mark.parametrize("a,b,gene_length,head,cuts,child_a,child_b", [
     ("-b+Qbbabb/aQbbbaab", "/-a/ababb-ba-abaaa", 9, 4, [3],
      "-b+/ababb-ba-abaaa", "/-aQbbabb/aQbbbaab"),
@@ -68,26 +74,37 @@ def test_one_and_two_point(a, b, gene_length, head, cuts, child_a, child_b):
     spec, (ga, gb) = setup([a, b], gene_length, head)
     oa, ob = cross_flat(ga.reshape(-1), gb.reshape(-1), cuts)
     assert (to_written(spec, oa), to_written(spec, ob)) == (child_a, child_b)
+    out = recombine_at(population([ga, gb]), 0, 1, cuts)  # the kernel evolution uses
+    assert (to_written(spec, out.genes[0]), to_written(spec, out.genes[1])) == (child_a, child_b)
 
 
 def test_gene_recombination():
-    from emot.gep.genome import Population
-    from emot.gep.recombination import recombine_genes
-
     a, b = "/aa-abaaa/a*bbaaab/Q*+aaaab", "/-*/abbabQ+aQbabaa-Q/Qbaaba"
     spec, (ga, gb) = setup([a, b], 9, 4)
-    pop = Population(np.stack([ga, gb]), np.zeros((2, 3, 0), np.int16), np.zeros((2, 3, 0)))
-
-    class SwapGene1:  # a Generator stand-in that states the published choices
-        def random(self, n):
-            return np.zeros(n)
-
-        def permutation(self, x):
-            return np.asarray(x)
-
-        def integers(self, lo, hi, size=None):
-            return 1
-
-    out = recombine_genes(SwapGene1(), spec, pop, 1.0)
+    out = exchange_gene(population([ga, gb]), 0, 1, 1)
     assert to_written(spec, out.genes[0]) == "/aa-abaaaQ+aQbabaa/Q*+aaaab"
     assert to_written(spec, out.genes[1]) == "/-*/abbab/a*bbaaab-Q/Qbaaba"
+
+
+@pytest.mark.parametrize("seed", range(20))
+def test_kernel_recombination_matches_the_flat_oracle(seed):
+    """Cutting gene by gene (head, tail, Dc) equals cutting the flat chromosome, and each
+    gene's constants go with the first position of its Dc."""
+    rng = np.random.default_rng(seed)
+    n_genes, length, d, c = 3, 7, 4, 5
+    genes = rng.integers(0, 9, (2, n_genes, length)).astype(np.int16)
+    dc = rng.integers(0, c, (2, n_genes, d)).astype(np.int16)
+    consts = rng.normal(size=(2, n_genes, c))
+    pop = Population(genes, dc, consts)
+    total = n_genes * (length + d)
+    cuts = sorted(rng.choice(np.arange(1, total), int(rng.integers(1, 3)), replace=False))
+    out = recombine_at(pop, 0, 1, [int(k) for k in cuts])
+    flat = [np.concatenate([genes[k], dc[k]], axis=1).reshape(-1) for k in (0, 1)]
+    fa, fb = cross_flat(flat[0], flat[1], [int(k) for k in cuts])
+    got = np.concatenate([out.genes[0], out.dc[0]], axis=1).reshape(-1)
+    assert np.array_equal(got, fa)
+    assert np.array_equal(np.concatenate([out.genes[1], out.dc[1]], axis=1).reshape(-1), fb)
+    for g in range(n_genes):
+        first_dc = g * (length + d) + length
+        swapped = sum(first_dc >= k for k in cuts) % 2 == 1
+        assert np.array_equal(out.constants[0, g], consts[1 if swapped else 0, g])

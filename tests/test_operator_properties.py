@@ -74,3 +74,17 @@ def test_mutation_rate_is_per_symbol():
     assert changed == pytest.approx(0.051 * 39, rel=0.05)  # about two point mutations
     tail = out.genes[:, :, spec.head:]
     assert (tail >= spec.n_functions).all()
+
+
+@settings(max_examples=40, deadline=None)
+@given(case=spec_and_population())
+def test_fused_modify_equals_the_operators_one_by_one(case):
+    from emot.gep.algorithm import modify_stepwise
+
+    spec, pop, seed = case
+    config = GepConfig(population_size=pop.size, tournament_size=2, mutation=0.2,
+                       dc_mutation=0.2, constant_mutation=0.2, gene_transposition=0.5)
+    a = modify(np.random.default_rng(seed), spec, config, pop)
+    b = modify_stepwise(np.random.default_rng(seed), spec, config, pop)
+    for f in ("genes", "dc", "constants"):
+        assert np.array_equal(getattr(a, f), getattr(b, f)), f

@@ -1,5 +1,11 @@
 """The GEP engine: numpy (+ numba for the kernels) only; no physics, no I/O, no global state."""
 
+from emot.gep import _numba_cache
+
+_numba_cache.configure()  # before any kernel is defined
+
+# ruff: noqa: E402
+
 from emot.gep.algorithm import Engine, GepConfig, GepState
 from emot.gep.evaluate import evaluate_cases, evaluate_each
 from emot.gep.genome import GenomeSpec, Population, random_population, validate

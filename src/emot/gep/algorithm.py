@@ -15,9 +15,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
-from emot.gep import mutation, recombination, selection, transposition
+from emot.gep import mutation, rand, recombination, selection, transposition
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, random_population, validate
 
@@ -109,17 +110,38 @@ class Engine:
         std = _checked_fitness(standardized, pop.size)
         if weights is None:
             weights = normalized(adjusted(std))
-        order = np.argsort(std, kind="stable")
-        elites = pop.take(order[: self.config.elites])
-        n = pop.size - self.config.elites
-        if self.config.selection == "tournament":
-            parents = selection.tournament(rng, weights, n, self.config.tournament_size)
-        else:
-            parents = selection.roulette(rng, weights, n)
-        offspring = modify(rng, self.spec, self.config, pop.take(parents))
-        genes, dc, consts = (np.concatenate([getattr(elites, f), getattr(offspring, f)])
-                             for f in ("genes", "dc", "constants"))
+        c, spec = self.config, self.spec
+        elites = np.argsort(std, kind="stable")[: c.elites]
+        lo, hi = spec.constant_range
+        genes, dc, consts = _tell_kernel(
+            rand.seed_from(rng), pop.genes, pop.dc, pop.constants,
+            np.ascontiguousarray(weights, np.float64), elites,
+            c.selection == "tournament", c.tournament_size, spec.head, spec.n_functions,
+            spec.n_symbols, spec.function_probability, spec.n_constants, lo, hi,
+            spec.integer_constants, _rates(c), np.asarray(c.transposition_lengths, np.int64),
+            c.tuning_scale)
         return GepState(Population(genes, dc, consts), state.generation + 1)
+
+    def tell_stepwise(self, rng: np.random.Generator, state: GepState,
+                      standardized: np.ndarray, weights: np.ndarray | None = None) -> GepState:
+        """`tell` through the selection and operator kernels called one by one from Python,
+        sharing one stream: the oracle of the fused `tell`."""
+        pop = state.population
+        std = _checked_fitness(standardized, pop.size)
+        if weights is None:
+            weights = normalized(adjusted(std))
+        c = self.config
+        elites = np.argsort(std, kind="stable")[: c.elites]
+        stream = rand.seed_from(rng)
+        w = np.ascontiguousarray(weights, np.float64)
+        n = pop.size - c.elites
+        parents = (selection.tournament_kernel(stream, w, n, c.tournament_size)
+                   if c.selection == "tournament" else selection.roulette_kernel(stream, w, n))
+        chosen = pop.take(np.concatenate([elites, parents]))
+        rest = Population(chosen.genes[c.elites:], chosen.dc[c.elites:],
+                          chosen.constants[c.elites:])
+        _modify_with(stream, self.spec, c, rest)
+        return GepState(chosen, state.generation + 1)
 
 
 def _checked_fitness(standardized: np.ndarray, size: int) -> np.ndarray:
@@ -131,21 +153,91 @@ def _checked_fitness(standardized: np.ndarray, size: int) -> np.ndarray:
 
 def modify(rng: np.random.Generator, spec: GenomeSpec, c: GepConfig, pop: Population
            ) -> Population:
-    """Apply every operator at its rate, in Ferreira's order."""
-    lengths = c.transposition_lengths
-    pop = mutation.mutate(rng, spec, pop, c.mutation)
-    pop = transposition.transpose_is(rng, spec, pop, c.is_transposition, lengths)
-    pop = transposition.transpose_ris(rng, spec, pop, c.ris_transposition, lengths)
-    pop = transposition.transpose_gene(rng, spec, pop, c.gene_transposition)
-    pop = recombination.recombine_one_point(rng, spec, pop, c.one_point)
-    pop = recombination.recombine_two_point(rng, spec, pop, c.two_point)
-    pop = recombination.recombine_genes(rng, spec, pop, c.gene_recombination)
+    """Apply every operator at its rate, in Ferreira's order, in one compiled call.
+
+    Equivalent to `modify_stepwise` draw for draw (tested); one compiled call instead of one
+    per operator is what makes a small population's generation cheap.
+    """
+    out = pop.copy()
+    lo, hi = spec.constant_range
+    _modify_kernel(rand.seed_from(rng), out.genes, out.dc, out.constants, spec.head,
+                   spec.n_functions, spec.n_symbols, spec.function_probability,
+                   spec.n_constants, lo, hi, spec.integer_constants, _rates(c),
+                   np.asarray(c.transposition_lengths, np.int64), c.tuning_scale)
+    return out
+
+
+@numba.njit(cache=True)
+def _tell_kernel(state, genes, dc, constants, weights, elites, tournament, tournament_size,
+                 head, n_functions, n_symbols, fprob, n_constants, lo, hi, integer, rates,
+                 lengths, tuning_scale):
+    n_pop = genes.shape[0]
+    n = n_pop - elites.shape[0]
+    if tournament:
+        parents = selection.tournament_kernel(state, weights, n, tournament_size)
+    else:
+        parents = selection.roulette_kernel(state, weights, n)
+    order = np.concatenate((elites, parents))
+    new_genes, new_dc, new_constants = genes[order], dc[order], constants[order]
+    k = elites.shape[0]
+    _modify_kernel(state, new_genes[k:], new_dc[k:], new_constants[k:], head, n_functions,
+                   n_symbols, fprob, n_constants, lo, hi, integer, rates, lengths,
+                   tuning_scale)
+    return new_genes, new_dc, new_constants
+
+
+def _modify_with(state: np.ndarray, spec: GenomeSpec, c: GepConfig, out: Population) -> None:
+    """The operator kernels one by one on `out`, in place."""
+    g, d, k = out.genes, out.dc, out.constants
+    r = _rates(c)
+    lengths = np.asarray(c.transposition_lengths, np.int64)
+    lo, hi = spec.constant_range
+    mutation.mutate_kernel(state, g, spec.head, spec.n_functions, spec.n_symbols,
+                           spec.function_probability, r[0])
+    transposition.transpose_is_kernel(state, g, spec.head, r[1], lengths)
+    transposition.transpose_ris_kernel(state, g, spec.head, spec.n_functions, r[2], lengths)
+    transposition.transpose_gene_kernel(state, g, d, k, r[3])
+    recombination.recombine_kernel(state, g, d, k, r[4], 1)
+    recombination.recombine_kernel(state, g, d, k, r[5], 2)
+    recombination.recombine_genes_kernel(state, g, d, k, r[6])
     if spec.has_constants:
-        pop = mutation.mutate_dc(rng, spec, pop, c.dc_mutation)
-        pop = transposition.transpose_dc_is(rng, spec, pop, c.dc_transposition, lengths)
-        pop = mutation.mutate_constants(rng, spec, pop, c.constant_mutation)
-        pop = mutation.tune_constants(rng, spec, pop, c.constant_tuning, c.tuning_scale)
-    return pop
+        mutation.mutate_dc_kernel(state, d, spec.n_constants, r[7])
+        transposition.transpose_dc_is_kernel(state, d, r[8], lengths)
+        mutation.mutate_constants_kernel(state, k, lo, hi, spec.integer_constants, r[9])
+        mutation.tune_constants_kernel(state, k, lo, hi, spec.integer_constants, r[10],
+                                       c.tuning_scale)
+
+
+def _rates(c: GepConfig) -> np.ndarray:
+    return np.array([getattr(c, name) for name in RATE_FIELDS], dtype=np.float64)
+
+
+@numba.njit(cache=True)
+def _modify_kernel(state, genes, dc, constants, head, n_functions, n_symbols, fprob,
+                   n_constants, lo, hi, integer, rates, lengths, tuning_scale):
+    # rates in RATE_FIELDS order
+    mutation.mutate_kernel(state, genes, head, n_functions, n_symbols, fprob, rates[0])
+    transposition.transpose_is_kernel(state, genes, head, rates[1], lengths)
+    transposition.transpose_ris_kernel(state, genes, head, n_functions, rates[2], lengths)
+    transposition.transpose_gene_kernel(state, genes, dc, constants, rates[3])
+    recombination.recombine_kernel(state, genes, dc, constants, rates[4], 1)
+    recombination.recombine_kernel(state, genes, dc, constants, rates[5], 2)
+    recombination.recombine_genes_kernel(state, genes, dc, constants, rates[6])
+    if n_constants > 0:
+        mutation.mutate_dc_kernel(state, dc, n_constants, rates[7])
+        transposition.transpose_dc_is_kernel(state, dc, rates[8], lengths)
+        mutation.mutate_constants_kernel(state, constants, lo, hi, integer, rates[9])
+        mutation.tune_constants_kernel(state, constants, lo, hi, integer, rates[10],
+                                       tuning_scale)
+
+
+def modify_stepwise(rng: np.random.Generator, spec: GenomeSpec, c: GepConfig, pop: Population
+                    ) -> Population:
+    """`modify` one operator kernel at a time from Python, sharing one stream (the oracle of
+    the fused kernel)."""
+    out = pop.copy()
+    _modify_with(rand.seed_from(rng), spec, c, out)
+    return out
 
 
 __all__ = ["Engine", "GepConfig", "GepState", "check_config", "modify", "validate"]

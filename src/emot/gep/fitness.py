@@ -7,6 +7,7 @@ the population, so that it sums to 1; it is what selection reads.
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
 
@@ -36,13 +37,23 @@ def ferreira_fitness(predictions: np.ndarray, target: np.ndarray, selection_rang
     below `precision` counts as 0; a case whose error exceeds M (or is not finite) adds 0.
     `predictions` is `[P, N]`, `target` is `[N]`; the result is `[P]`, at most N * M.
     """
-    pred = np.asarray(predictions, dtype=np.float64)
-    target = np.asarray(target, dtype=np.float64)
-    with np.errstate(all="ignore"):
-        error = np.abs(pred - target)
-        if relative:
-            error = 100.0 * error / np.abs(target)
-    error = np.where(error <= precision, 0.0, error)
-    score = np.where(np.isfinite(error) & (error <= selection_range),
-                     selection_range - error, 0.0)
-    return score.sum(axis=-1)
+    pred = np.ascontiguousarray(predictions, dtype=np.float64)
+    out = np.empty(pred.shape[0])
+    _ferreira(pred, np.ascontiguousarray(target, dtype=np.float64), float(selection_range),
+              float(precision), bool(relative), out)
+    return out
+
+
+@numba.njit(cache=True)
+def _ferreira(pred, target, selection_range, precision, relative, out):
+    for p in range(pred.shape[0]):
+        total = 0.0
+        for j in range(pred.shape[1]):
+            error = abs(pred[p, j] - target[j])
+            if relative:
+                error = 100.0 * error / abs(target[j]) if target[j] != 0 else np.inf
+            if error <= precision:
+                error = 0.0
+            if error <= selection_range:  # False for NaN
+                total += selection_range - error
+        out[p] = total

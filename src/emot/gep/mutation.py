@@ -4,49 +4,119 @@ Rates of `mutate`, `mutate_dc` and `mutate_constants` are probabilities per posi
 `tune_constants` picks chromosomes with its rate. A mutated position always changes: a head
 symbol becomes another symbol (a function with the spec's function probability), a tail
 symbol another terminal, a Dc symbol another Dc index, a constant a new random constant.
+
+The kernels are numba functions that draw from the `np.random.Generator` passed in (numba
+shares its bit generator, so the stream is the same as numpy's) and work in place; the public
+functions copy and return a new Population.
 """
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 
-from emot.gep.genome import (
-    GenomeSpec,
-    Population,
-    random_constants,
-    random_head_symbols,
-)
+from emot.gep import rand
+from emot.gep.genome import GenomeSpec, Population
 
 
-def _other_in_range(rng: np.random.Generator, old: np.ndarray, lo: int, n: int) -> np.ndarray:
-    """For each entry of `old` (in lo..lo+n-1), a uniformly drawn different value."""
-    if n < 2:
-        return old.copy()
-    shift = rng.integers(1, n, old.shape)
-    return (lo + (old.astype(np.int64) - lo + shift) % n).astype(old.dtype)
+@numba.njit(cache=True)
+def head_symbol(state, n_functions, n_symbols, function_probability):
+    """A random head symbol: a function with `function_probability`, else a terminal."""
+    if n_functions > 0 and (rand.random(state) < function_probability or n_symbols == n_functions):
+        return rand.integers(state, 0, n_functions)
+    return rand.integers(state, n_functions, n_symbols)
 
 
-def _other_head_symbols(rng: np.random.Generator, spec: GenomeSpec, old: np.ndarray
-                        ) -> np.ndarray:
-    new = random_head_symbols(rng, spec, old.shape)
-    same = new == old
-    while same.any() and spec.n_symbols > 1:
-        new[same] = random_head_symbols(rng, spec, (int(same.sum()),))
-        same = new == old
-    return new
+@numba.njit(cache=True)
+def _other(state, old, lo, n):
+    """A uniformly drawn value of lo..lo+n-1 other than `old` (n >= 2)."""
+    return lo + (old - lo + rand.integers(state, 1, n)) % n
+
+
+@numba.njit(cache=True)
+def _gap(state, rate):
+    """Positions to the next hit when each is hit independently with `rate`: geometric, so
+    the kernels draw once per hit instead of once per position (same distribution)."""
+    if rate >= 1.0:
+        return 1
+    return rand.geometric(state, rate)
+
+
+@numba.njit(cache=True)
+def mutate_kernel(state, genes, head, n_functions, n_symbols, function_probability, rate):
+    if rate <= 0.0:
+        return
+    length = genes.shape[2]
+    n_terminals = n_symbols - n_functions
+    flat = genes.reshape(-1)
+    pos = _gap(state, rate) - 1
+    while pos < flat.shape[0]:
+        k = pos % length
+        old = flat[pos]
+        if k < head:
+            new = old
+            for _ in range(1000):  # rejection; bounded for degenerate alphabets
+                new = head_symbol(state, n_functions, n_symbols, function_probability)
+                if new != old:
+                    break
+            flat[pos] = new
+        elif n_terminals >= 2:
+            flat[pos] = _other(state, old, n_functions, n_terminals)
+        pos += _gap(state, rate)
+
+
+@numba.njit(cache=True)
+def mutate_dc_kernel(state, dc, n_constants, rate):
+    if rate <= 0.0 or n_constants < 2:
+        return
+    flat = dc.reshape(-1)
+    pos = _gap(state, rate) - 1
+    while pos < flat.shape[0]:
+        flat[pos] = _other(state, flat[pos], 0, n_constants)
+        pos += _gap(state, rate)
+
+
+@numba.njit(cache=True)
+def random_constant(state, lo, hi, integer):
+    if integer:
+        return float(rand.integers(state, int(np.ceil(lo)), int(np.floor(hi)) + 1))
+    return rand.uniform(state, lo, hi)
+
+
+@numba.njit(cache=True)
+def mutate_constants_kernel(state, constants, lo, hi, integer, rate):
+    if rate <= 0.0:
+        return
+    flat = constants.reshape(-1)
+    pos = _gap(state, rate) - 1
+    while pos < flat.shape[0]:
+        flat[pos] = random_constant(state, lo, hi, integer)
+        pos += _gap(state, rate)
+
+
+@numba.njit(cache=True)
+def tune_constants_kernel(state, constants, lo, hi, integer, rate, scale):
+    n_pop, n_genes, n_const = constants.shape
+    if integer:
+        lo, hi = np.ceil(lo), np.floor(hi)
+    for i in range(n_pop):
+        if rand.random(state) >= rate or n_const == 0:
+            continue
+        g = rand.integers(state, 0, n_genes)
+        k = rand.integers(state, 0, n_const)
+        if integer:
+            step = 1.0 if rand.random(state) < 0.5 else -1.0
+        else:
+            step = rand.normal(state, 0.0, scale * (hi - lo))
+        constants[i, g, k] = min(max(constants[i, g, k] + step, lo), hi)
 
 
 def mutate(rng: np.random.Generator, spec: GenomeSpec, pop: Population, rate: float
            ) -> Population:
     """Point mutations of the genes: head any symbol, tail terminals only."""
     genes = pop.genes.copy()
-    hit = rng.random(genes.shape) < rate
-    head = np.zeros(genes.shape[2], dtype=bool)
-    head[: spec.head] = True
-    in_head = hit & head
-    in_tail = hit & ~head
-    genes[in_head] = _other_head_symbols(rng, spec, genes[in_head])
-    genes[in_tail] = _other_in_range(rng, genes[in_tail], spec.n_functions, spec.n_terminals)
+    mutate_kernel(rand.seed_from(rng), genes, spec.head, spec.n_functions, spec.n_symbols,
+                  spec.function_probability, rate)
     return Population(genes, pop.dc, pop.constants)
 
 
@@ -56,8 +126,7 @@ def mutate_dc(rng: np.random.Generator, spec: GenomeSpec, pop: Population, rate:
     if not spec.has_constants:
         return pop
     dc = pop.dc.copy()
-    hit = rng.random(dc.shape) < rate
-    dc[hit] = _other_in_range(rng, dc[hit], 0, spec.n_constants)
+    mutate_dc_kernel(rand.seed_from(rng), dc, spec.n_constants, rate)
     return Population(pop.genes, dc, pop.constants)
 
 
@@ -67,8 +136,9 @@ def mutate_constants(rng: np.random.Generator, spec: GenomeSpec, pop: Population
     if not spec.has_constants:
         return pop
     constants = pop.constants.copy()
-    hit = rng.random(constants.shape) < rate
-    constants[hit] = random_constants(rng, spec, (int(hit.sum()),))
+    lo, hi = spec.constant_range
+    mutate_constants_kernel(rand.seed_from(rng), constants, lo, hi, spec.integer_constants,
+                            rate)
     return Population(pop.genes, pop.dc, constants)
 
 
@@ -82,15 +152,7 @@ def tune_constants(rng: np.random.Generator, spec: GenomeSpec, pop: Population, 
     if not spec.has_constants:
         return pop
     constants = pop.constants.copy()
-    n_pop, n_genes, n_const = constants.shape
-    chosen = np.flatnonzero(rng.random(n_pop) < rate)
-    genes = rng.integers(0, n_genes, chosen.size)
-    slots = rng.integers(0, n_const, chosen.size)
     lo, hi = spec.constant_range
-    if spec.integer_constants:
-        step = rng.choice(np.array([-1.0, 1.0]), chosen.size)
-        lo, hi = np.ceil(lo), np.floor(hi)
-    else:
-        step = rng.normal(0.0, scale * (hi - lo), chosen.size)
-    constants[chosen, genes, slots] = np.clip(constants[chosen, genes, slots] + step, lo, hi)
+    tune_constants_kernel(rand.seed_from(rng), constants, lo, hi, spec.integer_constants, rate,
+                          scale)
     return Population(pop.genes, pop.dc, constants)

@@ -11,13 +11,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from emot.gep.algorithm import Engine
-from emot.gep.evaluate import evaluate_cases, link
-from emot.gep.fitness import ferreira_fitness
+from emot.gep.evaluate import _cases, _link, evaluate_cases, link
+from emot.gep.fitness import _ferreira, ferreira_fitness
 from emot.gep.genome import Population
-from emot.gep.karva import compile_population
+from emot.gep.karva import _compile, compile_population
 from emot.gep.primitives import lookup
 
 
@@ -56,11 +57,49 @@ def predict(engine: Engine, population: Population, cases: np.ndarray, link_name
     return link(outputs, lookup(link_name).opcode)
 
 
-def raw_fitness(engine: Engine, population: Population, problem: RegressionProblem
-                ) -> np.ndarray:
+def raw_fitness_stepwise(engine: Engine, population: Population, problem: RegressionProblem
+                         ) -> np.ndarray:
+    """Ferreira fitness `[P]` through the public kernels one by one (the oracle)."""
     pred = predict(engine, population, problem.cases, problem.link)
     return ferreira_fitness(pred, problem.target, problem.selection_range, problem.precision,
                             problem.relative)
+
+
+def raw_fitness(engine: Engine, population: Population, problem: RegressionProblem
+                ) -> np.ndarray:
+    """Ferreira fitness `[P]`: decode, evaluate, link and score in one compiled call."""
+    spec = engine.spec
+    genes = population.genes
+    n_pop, n_genes, _ = genes.shape
+    has_c = spec.has_constants
+    dc = population.dc if has_c else np.zeros((n_pop, n_genes, 1), np.int16)
+    consts = population.constants if has_c else np.zeros((n_pop, n_genes, 1))
+    out = np.empty(n_pop)
+    _fused_fitness(genes, dc, consts, spec.arities, spec.opcodes, spec.n_functions,
+                   spec.constant_symbol, problem.cases, problem.target,
+                   lookup(problem.link).opcode, problem.selection_range, problem.precision,
+                   problem.relative, out)
+    return out
+
+
+@numba.njit(cache=True)
+def _fused_fitness(genes, dc, constants, arities, opcodes, n_functions, constant_symbol,
+                   cases, target, link_opcode, selection_range, precision, relative, out):
+    n_pop, n_genes, length = genes.shape
+    op = np.empty((1, n_genes, length), np.int32)
+    arg = np.empty((1, n_genes, length), np.int32)
+    value = np.empty((1, n_genes, length))
+    size = np.empty((1, n_genes), np.int32)
+    outputs = np.empty((1, n_genes, cases.shape[0]))
+    linked = np.empty((1, cases.shape[0]))
+    score = np.empty(1)
+    for p in range(n_pop):
+        _compile(genes[p : p + 1], dc[p : p + 1], constants[p : p + 1], arities, opcodes,
+                 n_functions, constant_symbol, op, arg, value, size)
+        _cases(op, arg, value, size, cases, outputs)
+        _link(outputs, link_opcode, linked)
+        _ferreira(linked, target, selection_range, precision, relative, score)
+        out[p] = score[0]
 
 
 @dataclass(frozen=True)

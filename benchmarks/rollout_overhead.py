@@ -1,0 +1,84 @@
+"""Controller overhead: closed-loop population rollout / open-loop `Batch.rollout`.
+
+Same model, same number of simulations (P = 100) and steps (2000), same threads. The
+closed loop evaluates random GEP controllers (the paper's function set, head 10, random
+constants) every step through emot's rollout, recording sensordata every step (what a task
+reads). The open loop replays the very controls the closed loop produced through
+`mujoco.batch.Batch.rollout`, recording sensordata every step, so both simulate the same
+motions. Runs alternate, 3 of each; the figure is the ratio of the medians.
+
+Run: .venv/bin/python benchmarks/rollout_overhead.py [--population 100] [--steps 2000]
+"""
+
+from __future__ import annotations
+
+import argparse
+import platform
+import statistics
+import time
+
+import mujoco
+import numpy as np
+from mujoco.batch import Batch
+
+from emot.gep.evaluate import evaluate_each
+from emot.gep.genome import GenomeSpec, random_population
+from emot.gep.karva import compile_population
+from emot.sim import model as sim_model
+from emot.sim.rollout import Recording, default_threads, rollout
+
+
+def closed_loop(character, programs, n, steps, threads):
+    def policy(x, out):
+        evaluate_each(programs, x, out)
+
+    start = time.perf_counter()
+    trace = rollout(character, policy, n, steps, Recording(("sensordata", "ctrl")),
+                    nthread=threads)
+    return time.perf_counter() - start, trace
+
+
+def open_loop(character, controls, n, steps, threads):
+    batch = Batch(character.model, n, nthread=threads)
+    batch.reset()
+    start = time.perf_counter()
+    batch.rollout(steps, control=controls, control_spec=int(mujoco.mjtState.mjSTATE_CTRL),
+                  record=("sensordata",))
+    return time.perf_counter() - start
+
+
+def measure(name: str, n: int, steps: int, threads: int, repeats: int) -> dict:
+    character = sim_model.load(name)
+    spec = GenomeSpec(("add", "sub", "mul", "div", "ifneg"), character.terminals, head=10,
+                      n_genes=character.model.nu, n_constants=10)
+    programs = compile_population(spec, random_population(np.random.default_rng(1), spec, n))
+    closed_loop(character, programs, n, 10, threads)  # compile the kernel
+    closed, opened = [], []
+    for _ in range(repeats):
+        seconds, trace = closed_loop(character, programs, n, steps, threads)
+        closed.append(seconds)
+        controls = np.ascontiguousarray(trace["ctrl"][:, 1:])  # ctrl applied before each step
+        opened.append(open_loop(character, controls, n, steps, threads))
+    c, o = statistics.median(closed), statistics.median(opened)
+    return {"model": name, "closed_s": c, "open_s": o, "ratio": c / o,
+            "us_per_sim_step": 1e6 * c / (n * steps), "flagged": int((trace.status != 0).sum())}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--population", type=int, default=100)
+    parser.add_argument("--steps", type=int, default=2000)
+    parser.add_argument("--threads", type=int, default=default_threads())
+    parser.add_argument("--repeats", type=int, default=3)
+    args = parser.parse_args()
+    print(f"machine: {platform.machine()}, {default_threads()} cores, threads {args.threads}, "
+          f"MuJoCo {mujoco.__version__}")
+    for name in ("jumper", "madzia"):
+        r = measure(name, args.population, args.steps, args.threads, args.repeats)
+        print(f"{r['model']:7s} closed loop {r['closed_s']:.2f} s, open loop {r['open_s']:.2f} s,"
+              f" ratio {r['ratio']:.3f} ({r['us_per_sim_step']:.1f} us per simulation-step, "
+              f"{r['flagged']} flagged)")
+
+
+if __name__ == "__main__":
+    main()
