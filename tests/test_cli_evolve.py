@@ -6,7 +6,8 @@ import sys
 
 import pytest
 
-QUICK = ["--population", "6", "--generations", "2", "--duration", "0.3", "--quiet"]
+QUICK = ["--population", "6", "--generations", "2", "--duration", "0.3", "--quiet",
+         "--no-video", "--no-glb", "--no-report"]
 
 
 def emot(*args, cwd=None):

@@ -4,10 +4,18 @@ The curated API: `evolve`, `resume`, `load_run`, and `Task` / `Scenario` / `Cont
 writing your own judgement of a motion. The GEP engine alone lives in `emot.gep`.
 """
 
-from emot.api import evolve, load_run, resume
-from emot.run.config import RunConfig
-from emot.run.runner import RunResult
-from emot.tasks.base import Context, Scenario, Task
+import os as _os
+import sys as _sys
+
+# MuJoCo picks its OpenGL backend when it is first imported; a machine without a display
+# renders offscreen through EGL (Mesa works in software). An explicit MUJOCO_GL wins.
+if _sys.platform.startswith("linux") and not _os.environ.get("DISPLAY"):
+    _os.environ.setdefault("MUJOCO_GL", "egl")
+
+from emot.api import evolve, load_run, resume  # noqa: E402
+from emot.run.config import RunConfig  # noqa: E402
+from emot.run.runner import RunResult  # noqa: E402
+from emot.tasks.base import Context, Scenario, Task  # noqa: E402
 
 __version__ = "0.1.0"
 

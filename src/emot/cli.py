@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 
-from emot.commands import evolve_commands, gep_commands
+from emot.commands import evolve_commands, export_commands, gep_commands
 from emot.run.evaluate import UserTaskError
 
 
@@ -16,6 +16,7 @@ def build_parser() -> argparse.ArgumentParser:
         "with Gene Expression Programming.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     evolve_commands.add_parsers(sub)
+    export_commands.add_parsers(sub)
     gep_commands.add_parsers(sub)
     return parser
 

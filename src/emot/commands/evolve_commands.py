@@ -33,10 +33,16 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
     ev.add_argument("--quiet", action="store_true", help="no progress output")
+    ev.add_argument("--no-video", action="store_true", help="skip best.mp4 at the end")
+    ev.add_argument("--no-glb", action="store_true", help="skip best.glb at the end")
+    ev.add_argument("--no-report", action="store_true", help="skip report.html at the end")
     ev.set_defaults(handler=evolve)
     rs = sub.add_parser("resume", help="continue an interrupted run")
     rs.add_argument("run", type=Path)
     rs.add_argument("--quiet", action="store_true")
+    rs.add_argument("--no-video", action="store_true")
+    rs.add_argument("--no-glb", action="store_true")
+    rs.add_argument("--no-report", action="store_true")
     rs.set_defaults(handler=resume)
 
 
@@ -75,6 +81,7 @@ def evolve(args: argparse.Namespace) -> int:
         except KeyboardInterrupt:
             return _interrupted(out)
     summary(result)
+    write_artifacts(result.folder, args)
     return 0
 
 
@@ -88,7 +95,18 @@ def resume(args: argparse.Namespace) -> int:
         except KeyboardInterrupt:
             return _interrupted(args.run)
     summary(result)
+    write_artifacts(result.folder, args)
     return 0
+
+
+def write_artifacts(folder: Path, args: argparse.Namespace) -> None:
+    """The default artifacts of a finished run, unless skipped."""
+    from emot.export.artifacts import export
+
+    skip = {"mp4": args.no_video, "glb": args.no_glb, "report": args.no_report}
+    for fmt, skipped in skip.items():
+        if not skipped:
+            print(f"wrote {export(folder, fmt)}")
 
 
 def _interrupted(folder: Path) -> int:

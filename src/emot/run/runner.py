@@ -71,9 +71,10 @@ class RunResult:
 def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
           task: Task | None = None) -> Run:
     task = task or load_task(config.task)
-    character = load(config.character or task.character) if xml is None else None
-    xml = character.xml if xml is None else xml
-    character = from_xml(xml, str(folder / "model.xml"))  # exactly what is simulated
+    if xml is None:
+        xml = load(config.character or task.character, task.senses).xml
+    # exactly what is simulated, and what the run folder's model.xml holds
+    character = from_xml(xml, str(folder / "model.xml"), task.senses)
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,
                       n_genes=character.model.nu, n_constants=config.constants,
                       constant_range=config.constant_range)

@@ -95,40 +95,53 @@ def load_spec(source: str | Path) -> mujoco.MjSpec:
         raise EmotError(f"{path}: MuJoCo cannot read it: {_one_line(exc)}") from None
 
 
-def compile_spec(spec: mujoco.MjSpec, origin: str = "model") -> Character:
+Senses = tuple[str, ...] | None  # sensor names that are terminals; None: all of them
+
+
+def compile_spec(spec: mujoco.MjSpec, origin: str = "model", senses: Senses = None
+                 ) -> Character:
     """Compile a spec into a Character; checks the two contracts."""
     try:
         model = spec.compile()
     except Exception as exc:
         raise EmotError(f"{origin}: MuJoCo cannot compile it: {_one_line(exc)}") from None
-    return from_model(model, spec.to_xml(), origin)
+    return from_model(model, spec.to_xml(), origin, senses)
 
 
-def load(source: str | Path) -> Character:
+def load(source: str | Path, senses: Senses = None) -> Character:
     """Load a character: a packaged name or an MJCF path."""
-    return compile_spec(load_spec(source), str(character_path(source)))
+    return compile_spec(load_spec(source), str(character_path(source)), senses)
 
 
-def from_xml(xml: str, origin: str = "model.xml") -> Character:
+def from_xml(xml: str, origin: str = "model.xml", senses: Senses = None) -> Character:
     """A Character from MJCF text (e.g. a run folder's model.xml)."""
     try:
         spec = mujoco.MjSpec.from_string(xml)
     except Exception as exc:
         raise EmotError(f"{origin}: MuJoCo cannot read it: {_one_line(exc)}") from None
-    return compile_spec(spec, origin)
+    return compile_spec(spec, origin, senses)
 
 
 def _one_line(exc: Exception) -> str:
     return " ".join(str(exc).split())
 
 
-def from_model(model: mujoco.MjModel, xml: str, origin: str) -> Character:
+def from_model(model: mujoco.MjModel, xml: str, origin: str, senses: Senses = None
+               ) -> Character:
+    """The terminals are `t` and every channel of the sensors in `senses` (default: all)."""
     _check_actuators(model, origin)
     channels = [Channel(TIME, "time")]
     if model.nsensor == 0:
         raise EmotError(f"{origin}: the model has no <sensor>; its sensors are the "
                         "controller's terminals (add e.g. <jointpos joint=.../>)")
-    for i, name in enumerate(sensor_names(model)):
+    names = sensor_names(model)
+    unknown = sorted(set(senses or ()) - set(names))
+    if unknown:
+        raise EmotError(f"{origin}: the task senses {unknown[0]!r}, but the model has no such "
+                        f"sensor; its sensors are {', '.join(names)}")
+    for i, name in enumerate(names):
+        if senses is not None and name not in senses:
+            continue
         dim, adr = int(model.sensor_dim[i]), int(model.sensor_adr[i])
         if name == TIME:
             raise EmotError(f"{origin}: a sensor is named 't', the name of the time terminal")

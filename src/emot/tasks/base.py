@@ -59,6 +59,7 @@ class Task:
     record: tuple[str, ...] = ("sensordata", "qpos", "qvel")
     scenarios: tuple[Scenario, ...] = (Scenario(),)
     success: Callable[[Measures], np.ndarray] | None = None
+    senses: tuple[str, ...] | None = None  # sensors the controller reads; None: all
     description: str = ""
 
     def standardized(self, measures: Measures, context: Context) -> np.ndarray:

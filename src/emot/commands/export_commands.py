@@ -1,0 +1,67 @@
+"""`emot export`, `emot report`, `emot replay`: what the animator takes away."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from emot.errors import EmotError
+from emot.export.artifacts import DEFAULT, FORMATS, export
+
+
+def add_parsers(sub: argparse._SubParsersAction) -> None:
+    ex = sub.add_parser("export", help="write a finished run's motion as mp4, gif, glb or bvh")
+    ex.add_argument("run", type=Path)
+    ex.add_argument("--format", required=True, choices=[f for f in FORMATS if f != "report"])
+    ex.add_argument("--out", type=Path, help="output file (default: RUN/best.FORMAT)")
+    ex.add_argument("--fps", type=float, help="frames per second (video 30, glb 50, bvh 30)")
+    ex.add_argument("--size", help="video size WIDTHxHEIGHT (default 640x480)")
+    ex.set_defaults(handler=export_command)
+    rp = sub.add_parser("report", help="write RUN/report.html (opens offline)")
+    rp.add_argument("run", type=Path)
+    rp.add_argument("--out", type=Path)
+    rp.set_defaults(handler=report_command)
+    rl = sub.add_parser("replay", help="re-simulate RUN from model.xml and best.json alone "
+                        "and regenerate its artifacts")
+    rl.add_argument("run", type=Path)
+    rl.add_argument("--formats", default=",".join(DEFAULT),
+                    help=f"artifacts to regenerate (default {','.join(DEFAULT)}; '' for none)")
+    rl.set_defaults(handler=replay_command)
+
+
+def _options(args: argparse.Namespace) -> dict:
+    options = {}
+    if args.fps is not None:
+        if not args.fps > 0:
+            raise EmotError(f"--fps must be positive, not {args.fps}")
+        options["fps"] = args.fps
+    if args.size:
+        if args.format not in ("mp4", "gif"):
+            raise EmotError("--size applies to video formats (mp4, gif)")
+        try:
+            width, height = (int(v) for v in args.size.lower().split("x"))
+        except ValueError:
+            raise EmotError(f"--size wants WIDTHxHEIGHT, e.g. 640x480, not {args.size!r}") \
+                from None
+        options.update(width=width, height=height)
+    return options
+
+
+def export_command(args: argparse.Namespace) -> int:
+    print(export(args.run, args.format, args.out, **_options(args)))
+    return 0
+
+
+def report_command(args: argparse.Namespace) -> int:
+    print(export(args.run, "report", args.out))
+    return 0
+
+
+def replay_command(args: argparse.Namespace) -> int:
+    from emot.export.replay import replay
+
+    same = replay(args.run)
+    print("trajectory.npz " + ("reproduced exactly" if same else "rewritten (it differed)"))
+    for fmt in filter(None, args.formats.split(",")):
+        print(export(args.run, fmt.strip()))
+    return 0

@@ -1,0 +1,1 @@
+"""What the animator takes away: one module per format, each reading a run folder."""

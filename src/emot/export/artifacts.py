@@ -1,0 +1,36 @@
+"""Every exporter behind one name each: what `emot export`, `emot report`, `emot replay` and
+the end of `emot evolve` call. Heavy and GL-dependent imports stay inside the exporters."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+from emot.errors import EmotError
+
+FORMATS = ("mp4", "gif", "glb", "bvh", "report")
+DEFAULT = ("mp4", "glb", "report")  # what `emot evolve` writes at the end
+
+
+def export(run: Path, fmt: str, path: Path | None = None, **options) -> Path:
+    """Write one artifact of a finished run; returns its path."""
+    writers: dict[str, Callable[..., Path]] = {
+        "mp4": lambda: _video().write(run, path or Path(run) / "best.mp4", **options),
+        "gif": lambda: _video().write(run, path or Path(run) / "best.gif", **options),
+        "glb": lambda: _module("gltf").write(run, path, **options),
+        "bvh": lambda: _module("bvh").write(run, path, **options),
+        "report": lambda: _module("report").write(run, path),
+    }
+    if fmt not in writers:
+        raise EmotError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
+    return writers[fmt]()
+
+
+def _video():
+    return _module("video")
+
+
+def _module(name: str):
+    import importlib
+
+    return importlib.import_module(f"emot.export.{name}")

@@ -1,0 +1,188 @@
+"""`report.html`: one self-contained page per run that opens offline from `file://`.
+
+It inlines everything (three.js, the model's shapes, the best motion sampled at 30 fps), so
+the browser fetches nothing: a 3D player with play/pause and a time slider, the fitness
+curves per generation (an SVG drawn here), each joint's formula (exact, simplified with
+sympy, and as LaTeX), the run's parameters and the final measures.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from emot.export.geometry import shapes, sites
+from emot.export.trajectory import Trajectory
+from emot.run import controller
+
+HERE = Path(__file__).resolve().parent
+SIMPLIFY_BUDGET = 80  # sympy operations; bigger formulas are shown as they are
+
+
+def _player_data(traj: Trajectory, fps: float) -> dict[str, Any]:
+    model = traj.model
+    frames = traj.sample(fps)
+    drawn = shapes(model) + sites(model)
+    bodies = sorted({s.body for s in drawn if s.body != 0})
+    return {
+        "time": np.round(traj.time[frames] - traj.time[frames[0]], 4).tolist(),
+        "shapes": [{"body": s.body, "kind": s.kind, "size": s.size, "pos": s.pos,
+                    "quat": s.quat, "rgba": s.rgba} for s in drawn],
+        "bodies": [{"id": b, "name": model.body(b).name,
+                    "pos": np.round(traj.xpos[frames, b], 4).tolist(),
+                    "quat": np.round(traj.xquat[frames, b], 5).tolist()} for b in bodies],
+    }
+
+
+def fitness_chart(log: list[dict[str, Any]], width: int = 480, height: int = 260) -> str:
+    """Best and mean adjusted fitness (1 best, 0 worst, as the paper's figures) per
+    generation, as an inline SVG."""
+    if not log:
+        return "<p>No generations logged.</p>"
+    gens = [x["generation"] for x in log]
+    series = {"best": [x["best_adjusted"] for x in log],
+              "mean": [x["mean_adjusted"] for x in log]}
+    left, right, top, bottom = 44, 12, 12, 34
+    w, h = width - left - right, height - top - bottom
+    g0, g1 = gens[0], max(gens[-1], gens[0] + 1)
+
+    def xy(g: float, v: float) -> str:
+        return f"{left + (g - g0) / (g1 - g0) * w:.1f},{top + (1 - v) * h:.1f}"
+
+    parts = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" '
+             f'role="img" aria-label="adjusted fitness per generation">']
+    for v in (0, 0.25, 0.5, 0.75, 1.0):
+        y = top + (1 - v) * h
+        parts.append(f'<line x1="{left}" x2="{left + w}" y1="{y:.1f}" y2="{y:.1f}" '
+                     f'stroke="#ddd"/><text x="{left - 6}" y="{y + 4:.1f}" font-size="11" '
+                     f'text-anchor="end">{v:g}</text>')
+    for name, colour in (("best", "#d9531e"), ("mean", "#2b6cb0")):
+        points = " ".join(xy(g, v) for g, v in zip(gens, series[name], strict=True))
+        parts.append(f'<polyline fill="none" stroke="{colour}" stroke-width="2" '
+                     f'points="{points}"/>')
+    parts.append(f'<text x="{left + w / 2}" y="{height - 6}" font-size="12" '
+                 f'text-anchor="middle">generation ({g0}-{gens[-1]})</text>')
+    parts.append(f'<text x="{left + 8}" y="{top + 14}" font-size="12" fill="#d9531e">best'
+                 f'</text><text x="{left + 48}" y="{top + 14}" font-size="12" '
+                 f'fill="#2b6cb0">mean</text></svg>')
+    parts.append("<p>Adjusted fitness 1 / (1 + standardized): 1 is ideal. Standardized "
+                 "fitness (lower is better) of the best: "
+                 f"{log[0]['best']:.4g} at generation {gens[0]}, {log[-1]['best']:.4g} at "
+                 f"{gens[-1]}.</p>")
+    return "".join(parts)
+
+
+def formulas(best: dict[str, Any]) -> list[dict[str, str]]:
+    """Per gene: actuator, exact expression, simplified form and LaTeX."""
+    import sympy as sp
+
+    from emot.gep.primitives import BY_NAME
+
+    terminals = {name: sp.Symbol(name, real=True) for name in best["terminals"]}
+    functions = {name: (lambda p: (lambda *a: p.sympy(sp, *a)))(BY_NAME[name])
+                 for name in best["functions"]}
+    out = []
+    for gene in best["genes"]:
+        expr = _sympy_of(gene["expression"], terminals, functions)
+        if sp.count_ops(expr) <= SIMPLIFY_BUDGET:
+            expr = sp.simplify(expr)
+        out.append({"actuator": gene["actuator"], "expression": gene["expression"],
+                    "simplified": str(expr), "latex": sp.latex(expr)})
+    return out
+
+
+def _sympy_of(text: str, terminals: dict, functions: dict) -> Any:
+    """The expression as sympy, built by walking its syntax tree (nothing is executed)."""
+    import ast
+
+    import sympy as sp
+
+    def walk(node: ast.AST) -> Any:
+        if isinstance(node, ast.Constant):
+            return sp.Float(node.value)
+        if isinstance(node, ast.Name | ast.Subscript):
+            return terminals[ast.unparse(node)]
+        if isinstance(node, ast.UnaryOp):
+            return -walk(node.operand)
+        if isinstance(node, ast.BinOp):
+            a, b = walk(node.left), walk(node.right)
+            return {ast.Add: a + b, ast.Sub: a - b, ast.Mult: a * b}[type(node.op)]
+        if isinstance(node, ast.Call):
+            return functions[node.func.id](*(walk(a) for a in node.args))
+        raise ValueError(f"unexpected {ast.unparse(node)!r} in {text!r}")
+
+    controller.parse_expression(text, set(functions), set(terminals))  # validates
+    return walk(ast.parse(text, mode="eval").body)
+
+
+def _table(rows: list[tuple[str, str]]) -> str:
+    body = "".join(f"<tr><th>{html.escape(k)}</th><td>{v}</td></tr>" for k, v in rows)
+    return f"<table>{body}</table>"
+
+
+def _flatten(data: dict[str, Any], prefix: str = "") -> list[tuple[str, str]]:
+    rows = []
+    for k, v in data.items():
+        if isinstance(v, dict):
+            rows += _flatten(v, f"{prefix}{k}.")
+        else:
+            rows.append((f"{prefix}{k}", html.escape(str(v))))
+    return rows
+
+
+def render(run: Path, fps: float = 30.0) -> str:
+    run = Path(run)
+    best = controller.read(run / "best.json")
+    log = [json.loads(x) for x in (run / "log.jsonl").read_text().splitlines() if x.strip()]
+    config = tomllib.loads((run / "config.toml").read_text())
+    traj = Trajectory.load(run)
+    fit = best["fitness"]
+    success = fit.get("success")
+    verdict = ("" if success is None else
+               f'<span class="{"ok" if success else "no"}">'
+               f'{"success" if success else "not a success"}</span>')
+    metrics = _table([("standardized fitness", f"{fit['standardized']:.5g}"),
+                      ("adjusted fitness", f"{fit['adjusted']:.5g}"),
+                      ("verdict", verdict or "no success test")]
+                     + [(k, f"{v:.5g}") for k, v in fit["measures"].items()]
+                     + [("generations", str(len(log))),
+                        ("wall time", f"{sum(x['wall_s'] for x in log):.1f} s"),
+                        ("simulated duration", f"{best['duration']:g} s at "
+                                               f"{best['timestep']:g} s steps")])
+    rows = "".join(
+        f"<tr><th>{html.escape(f['actuator'])}</th><td><pre>{html.escape(f['simplified'])}"
+        f"</pre><details><summary>exact and LaTeX</summary><pre>{html.escape(f['expression'])}"
+        f"</pre><pre>{html.escape(f['latex'])}</pre></details></td></tr>"
+        for f in formulas(best))
+    task = Path(str(config.get("task", "run"))).stem
+    page = (HERE / "report_template.html").read_text()
+    replacements = {
+        "@TITLE@": html.escape(f"{task} - {run.name}"),
+        "@SUBTITLE@": html.escape(f"seed {config.get('seed')}, population "
+                                  f"{config.get('gep', {}).get('population_size')}, "
+                                  f"{len(log)} generations"),
+        "@CHART@": fitness_chart(log),
+        "@METRICS@": metrics,
+        "@FORMULAS@": f"<table>{rows}</table>",
+        "@PARAMETERS@": _table(_flatten(config)),
+        "@DATA@": json.dumps(_player_data(traj, fps), separators=(",", ":")).replace(
+            "</", "<\\/"),
+        "@THREE@": (HERE / "vendor" / "three.min.js").read_text(),
+    }
+    for key, value in replacements.items():
+        page = page.replace(key, value)
+    return page
+
+
+def write(run: Path, path: Path | None = None) -> Path:
+    run = Path(run)
+    path = Path(path or run / "report.html")
+    tmp = path.with_name(f".tmp-{path.name}")
+    tmp.write_text(render(run))
+    tmp.replace(path)
+    return path

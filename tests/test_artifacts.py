@@ -1,0 +1,162 @@
+"""Exporters on a real (tiny) run: glb (Khronos validator), bvh (FK oracle), video (read
+back), report (real headless Chromium), replay from the controller file alone."""
+
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from emot.export import bvh, gltf, report, video
+from emot.export.replay import replay
+from emot.export.trajectory import Trajectory
+from emot.gep.algorithm import GepConfig
+from emot.run import config as cfg, runner
+
+ROOT = Path(__file__).resolve().parents[1]
+VALIDATOR = ROOT / "tests" / "js" / "validate_gltf.mjs"
+ARTIFACTS = ROOT / "test-artifacts"
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("artifacts") / "run"
+    config = cfg.RunConfig(generations=2, duration=1.0, head=5, seed=3,
+                           gep=GepConfig(population_size=8))
+    runner.evolve(config, folder)
+    return folder
+
+
+def test_glb_passes_the_khronos_validator(run):
+    if not (ROOT / "tests" / "js" / "node_modules" / "gltf-validator").exists():
+        pytest.fail("the glTF validator is not installed: run `bash scripts/test.sh` "
+                    "(it runs npm ci in tests/js)")
+    path = gltf.write(run)
+    out = subprocess.run(["node", str(VALIDATOR), str(path)], capture_output=True, text=True,
+                         check=True).stdout
+    result = json.loads(out)
+    assert result["issues"]["numErrors"] == 0, result["issues"]["messages"]
+    assert result["info"]["animationCount"] == 1
+
+
+def test_glb_structure(run):
+    traj = Trajectory.load(run)
+    doc = gltf.build(traj, fps=50)
+    names = [n.name for n in doc.nodes]
+    bodies = [traj.model.body(b).name for b in range(1, traj.model.nbody)]
+    assert set(bodies) <= set(names) and "world (Z-up)" in names
+    assert doc.scenes[0].nodes == [names.index("world (Z-up)")]
+    anim = doc.animations[0]
+    assert len(anim.channels) == 2 * len(bodies)
+    assert {c.target.path for c in anim.channels} == {"translation", "rotation"}
+    times = doc.accessors[anim.samplers[0].input]
+    assert times.count == len(traj.sample(50)) and times.max[0] == pytest.approx(1.0)
+
+
+def _bvh_world_positions(text, model):
+    """Forward kinematics of a BVH file we wrote: world positions per joint per frame."""
+    lines = text.splitlines()
+    joints, parents, offsets, stack = [], [], [], []
+    for line in lines[: lines.index("MOTION")]:
+        words = line.split()
+        if words[0] in ("ROOT", "JOINT"):
+            joints.append(words[1])
+            parents.append(stack[-1] if stack else -1)
+        elif words[0] == "OFFSET" and len(joints) > len(offsets):
+            offsets.append(np.array([float(v) for v in words[1:]]))
+        elif words[0] == "{":
+            stack.append(len(joints) - 1)
+        elif words[0] == "}":
+            stack.pop()
+    frames = np.array([[float(v) for v in line.split()]
+                       for line in lines[lines.index("MOTION") + 3:]])
+    out = []
+    for row in frames:
+        rot, pos, k = {}, {}, 6
+        for j, p in enumerate(parents):
+            if p < 0:
+                pos[j], rot[j] = row[:3], bvh.rotation_zxy(*row[3:6])
+            else:
+                pos[j] = pos[p] + rot[p] @ offsets[j]
+                rot[j] = rot[p] @ bvh.rotation_zxy(*row[k:k + 3])
+                k += 3
+        out.append([pos[j] for j in range(len(joints))])
+    return joints, np.array(out)
+
+
+def test_bvh_reproduces_the_body_positions(run):
+    traj = Trajectory.load(run)
+    text = bvh.build(traj, fps=30)
+    joints, world = _bvh_world_positions(text, traj.model)
+    assert joints == ["base", "bearing", "leg_lower", "leg_upper", "head"]
+    frames = traj.sample(30)
+    assert world.shape[0] == len(frames)
+    expected = traj.xpos[frames][:, 1:] @ bvh.C.T  # Z-up -> Y-up
+    assert np.allclose(world, expected, atol=1e-5)
+
+
+@pytest.mark.parametrize("suffix", [".mp4", ".gif"])
+def test_video_has_the_expected_frames(run, suffix, tmp_path):
+    import imageio.v3 as iio
+
+    path = video.write(run, tmp_path / f"best{suffix}", fps=20, width=320, height=240)
+    images = iio.imread(path, index=None)
+    assert images.shape[0] == 21  # 1 s at 20 fps, both ends included
+    assert images.shape[1:3] == (240, 320)
+    assert images.std() > 5  # not a blank picture
+    if suffix == ".mp4":
+        meta = iio.immeta(path, plugin="pyav") if _has_pyav() else iio.immeta(path)
+        assert meta["fps"] == pytest.approx(20)
+
+
+def _has_pyav():
+    try:
+        import av  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def test_replay_from_the_controller_file_alone(run, tmp_path):
+    copy = tmp_path / "run"
+    copy.mkdir()
+    for name in ("model.xml", "best.json", "trajectory.npz"):
+        shutil.copy(run / name, copy / name)
+    assert replay(copy) is True
+
+
+def test_report_in_headless_chromium(run):
+    from playwright.sync_api import sync_playwright
+
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.fail("chromium is not installed: run `bash scripts/test.sh` (it installs it)")
+    path = report.write(run)
+    errors, requests = [], []
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=[
+            "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+            "--use-angle=swiftshader", "--enable-unsafe-swiftshader"])
+        page = browser.new_page(viewport={"width": 1100, "height": 900})
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: requests.append(r.url))
+        page.goto(path.as_uri())
+        page.wait_for_function("window.emotPlayer !== undefined")
+        duration = page.evaluate("window.emotPlayer.duration")
+        t1 = page.evaluate("window.emotPlayer.time()")
+        page.wait_for_timeout(400)
+        t2 = page.evaluate("window.emotPlayer.time()")
+        ARTIFACTS.mkdir(exist_ok=True)
+        shot = page.locator("#player").screenshot(path=str(ARTIFACTS / "report-player.png"))
+        page.screenshot(path=str(ARTIFACTS / "report.png"), full_page=True)
+        browser.close()
+    assert errors == []
+    assert requests == [path.as_uri()]  # the page itself, nothing else
+    assert (t2 - t1) % duration > 0.1  # the animation plays (it loops at the end)
+    import imageio.v3 as iio
+
+    pixels = iio.imread(shot)
+    assert pixels[..., :3].std() > 10  # the canvas shows something
