@@ -13,7 +13,8 @@ from emot.export import bvh, gltf, report, video
 from emot.export.replay import replay
 from emot.export.trajectory import Trajectory
 from emot.gep.algorithm import GepConfig
-from emot.run import config as cfg, runner
+from emot.run import config as cfg
+from emot.run import runner
 
 ROOT = Path(__file__).resolve().parents[1]
 VALIDATOR = ROOT / "tests" / "js" / "validate_gltf.mjs"

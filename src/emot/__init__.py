@@ -12,10 +12,10 @@ import sys as _sys
 if _sys.platform.startswith("linux") and not _os.environ.get("DISPLAY"):
     _os.environ.setdefault("MUJOCO_GL", "egl")
 
-from emot.api import evolve, load_run, resume  # noqa: E402
-from emot.run.config import RunConfig  # noqa: E402
-from emot.run.runner import RunResult  # noqa: E402
-from emot.tasks.base import Context, Scenario, Task  # noqa: E402
+from emot.api import evolve, load_run, resume
+from emot.run.config import RunConfig
+from emot.run.runner import RunResult
+from emot.tasks.base import Context, Scenario, Task
 
 __version__ = "0.1.0"
 

@@ -55,7 +55,7 @@ def replay(run: Path) -> bool:
         with np.load(old, allow_pickle=False) as prev:
             same = all(k in prev and prev[k].shape == v.shape and np.array_equal(prev[k], v)
                        for k, v in frames.items())
-            names = prev["body_names"] if "body_names" in prev else None
+            names = prev.get("body_names")
     if names is None:
         model = mujoco.MjModel.from_xml_path(str(run / "model.xml"))
         names = np.array([model.body(i).name for i in range(model.nbody)])
