@@ -5,7 +5,10 @@ closed loop evaluates random GEP controllers (the paper's function set, head 10,
 constants) every step through emot's rollout, recording sensordata every step (what a task
 reads). The open loop replays the very controls the closed loop produced through
 `mujoco.batch.Batch.rollout`, recording sensordata every step, so both simulate the same
-motions. Runs alternate, 3 of each; the figure is the ratio of the medians.
+motions. A third figure, a bare loop of `Batch.step` calls writing those controls and doing
+nothing else, is the floor of any closed loop stepped from Python (a thread-pool barrier per
+physics step instead of one per rollout). Runs alternate, 3 of each; the figures are ratios
+of the medians.
 
 Run: .venv/bin/python benchmarks/rollout_overhead.py [--population 100] [--steps 2000]
 """
@@ -47,20 +50,34 @@ def open_loop(character, controls, n, steps, threads):
     return time.perf_counter() - start
 
 
+def bare_step_loop(character, controls, n, steps, threads):
+    """The floor of any closed loop driven from Python: one `Batch.step` per physics step
+    with the controls written before it, nothing else."""
+    batch = Batch(character.model, n, nthread=threads, persistent=True)
+    batch.reset()
+    ctrl = batch.bind("ctrl")
+    start = time.perf_counter()
+    for k in range(steps):
+        ctrl[:] = controls[:, k]
+        batch.step(stage=mujoco.mjtStage.mjSTAGE_VEL)
+    return time.perf_counter() - start
+
+
 def measure(name: str, n: int, steps: int, threads: int, repeats: int) -> dict:
     character = sim_model.load(name)
     spec = GenomeSpec(("add", "sub", "mul", "div", "ifneg"), character.terminals, head=10,
                       n_genes=character.model.nu, n_constants=10)
     programs = compile_population(spec, random_population(np.random.default_rng(1), spec, n))
     closed_loop(character, programs, n, 10, threads)  # compile the kernel
-    closed, opened = [], []
+    closed, opened, bare = [], [], []
     for _ in range(repeats):
         seconds, trace = closed_loop(character, programs, n, steps, threads)
         closed.append(seconds)
         controls = np.ascontiguousarray(trace["ctrl"][:, 1:])  # ctrl applied before each step
         opened.append(open_loop(character, controls, n, steps, threads))
-    c, o = statistics.median(closed), statistics.median(opened)
-    return {"model": name, "closed_s": c, "open_s": o, "ratio": c / o,
+        bare.append(bare_step_loop(character, controls, n, steps, threads))
+    c, o, b = (statistics.median(x) for x in (closed, opened, bare))
+    return {"model": name, "closed_s": c, "open_s": o, "ratio": c / o, "bare_ratio": b / o,
             "us_per_sim_step": 1e6 * c / (n * steps), "flagged": int((trace.status != 0).sum())}
 
 
@@ -77,7 +94,7 @@ def main() -> None:
         r = measure(name, args.population, args.steps, args.threads, args.repeats)
         print(f"{r['model']:7s} closed loop {r['closed_s']:.2f} s, open loop {r['open_s']:.2f} s,"
               f" ratio {r['ratio']:.3f} ({r['us_per_sim_step']:.1f} us per simulation-step, "
-              f"{r['flagged']} flagged)")
+              f"{r['flagged']} flagged); bare step loop / open loop {r['bare_ratio']:.3f}")
 
 
 if __name__ == "__main__":

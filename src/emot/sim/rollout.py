@@ -21,17 +21,24 @@ import mujoco
 import numpy as np
 from mujoco.batch import Batch
 
+from emot.sim.kernels import (
+    NONFINITE_OUTPUT,
+    NONFINITE_STATE,
+    OK,
+    UNSTABLE,
+    apply_controls,
+    check_state,
+)
 from emot.sim.model import Character
 
 Policy = Callable[[np.ndarray, np.ndarray], None]  # (inputs [N, C], out ctrl [N, nu])
 
-OK, NONFINITE_OUTPUT, NONFINITE_STATE, UNSTABLE = 0, 1, 2, 3
 STATUS_NAMES = {OK: "ok", NONFINITE_OUTPUT: "non-finite output",
                 NONFINITE_STATE: "non-finite state", UNSTABLE: "unstable (MuJoCo warning)"}
-_BAD_WARNINGS = [int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS,
-                                  mujoco.mjtWarning.mjWARN_BADQVEL,
-                                  mujoco.mjtWarning.mjWARN_BADQACC,
-                                  mujoco.mjtWarning.mjWARN_BADCTRL)]
+_BAD_WARNINGS = np.array([int(w) for w in (mujoco.mjtWarning.mjWARN_BADQPOS,
+                                            mujoco.mjtWarning.mjWARN_BADQVEL,
+                                            mujoco.mjtWarning.mjWARN_BADQACC,
+                                            mujoco.mjtWarning.mjWARN_BADCTRL)], np.int64)
 
 
 @dataclass(frozen=True)
@@ -112,25 +119,17 @@ class _Loop:
         self.ids: np.ndarray | None = None  # None: all alive
         # Counters start at 0 after reset; a warning raised by the setup counts at step 0.
         self.warning_count = np.zeros(n_sim, np.int64)
+        self.warnings = batch.warning  # live (n_sim, mjNWARNING, 2) counters
         self.dt = float(character.model.opt.timestep)
         self.clock = float(self.time[0])
-
-    def _warning_count(self) -> np.ndarray:
-        return np.asarray(self.batch.warning)[:, _BAD_WARNINGS, 1].sum(axis=1)
 
     def control(self, policy: Policy, step: int) -> None:
         self.inputs[:, 0] = self.time
         self.inputs[:, 1:] = self.sensordata[:, self.addresses]
         policy(self.inputs, self.out)
-        bad = ~np.isfinite(self.out).all(axis=1) & (self.status == OK)
-        if bad.any():
-            self._fail(bad, NONFINITE_OUTPUT, step)
-            self.out[bad] = 0.0
-        np.clip(self.out, self.lo, self.hi, out=self.out)
-        if self.ids is None:
-            self.ctrl[:] = self.out
-        else:
-            self.ctrl[self.ids] = self.out[self.ids]
+        if apply_controls(self.out, self.lo, self.hi, self.status, self.failed_step, step,
+                          self.ctrl):
+            self._update_ids()
 
     def advance(self, step: int) -> None:
         if self.ids is not None and self.ids.size == 0:
@@ -138,21 +137,12 @@ class _Loop:
             return
         self.batch.step(ids=self.ids, stage=mujoco.mjtStage.mjSTAGE_VEL)
         self.clock = float(self.time[self.ids[0]] if self.ids is not None else self.time[0])
-        count = self._warning_count()
-        unstable = (count > self.warning_count) & (self.status == OK)
-        self.warning_count = count
-        if unstable.any():
-            self._fail(unstable, UNSTABLE, step)
-        nonfinite = ~(np.isfinite(self.qpos).all(axis=1) & np.isfinite(self.qvel).all(axis=1))
-        nonfinite &= self.status == OK
-        if nonfinite.any():
-            self._fail(nonfinite, NONFINITE_STATE, step)
+        if check_state(self.qpos, self.qvel, self.warnings, _BAD_WARNINGS, self.warning_count,
+                       self.status, self.failed_step, step):
+            self._update_ids()
 
-    def _fail(self, mask: np.ndarray, status: int, step: int) -> None:
-        self.status[mask] = status
-        self.failed_step[mask] = step
-        alive = np.flatnonzero(self.status == OK)
-        self.ids = alive
+    def _update_ids(self) -> None:
+        self.ids = np.flatnonzero(self.status == OK)
 
     def record(self, frame: int) -> None:
         self.times[frame] = self.clock

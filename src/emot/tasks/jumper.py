@@ -15,6 +15,12 @@ The paper leaves three words informal; here they mean (see emot.tasks.terms):
   speed| (rad/s) plus the base's mean speed (m/s).
 A head collision is any frame in which the `head_hit` contact sensor (head against the
 floor or a wall) finds a contact.
+
+Senses: the paper's terminal set (Table 2): time, the joint angles k0..k3, the coordinates
+and velocity of the base, and the target's coordinates (seen from the bearing). The model's
+other sensors (joint speeds, the base's up axis, the head contact) are read by the fitness
+only. Measured: 3 of 6 seeds succeeded with these senses against 2 of 9 with every sensor
+(benchmarks/RESULTS.md).
 """
 
 from __future__ import annotations
@@ -50,5 +56,7 @@ def success(m: Measures) -> np.ndarray:
     return (m["distance"] <= 0.10) & (m["head_hits"] == 0)
 
 
+SENSES = ("k0", "k1", "k2", "k3", "base_pos", "base_vel", "target")
+
 TASK = Task(name="jumper", character="jumper", measure=measure, score=score,
-            success=success, description=__doc__.splitlines()[0])
+            success=success, senses=SENSES, description=__doc__.splitlines()[0])
