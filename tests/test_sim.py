@@ -145,3 +145,11 @@ def test_missing_character_and_sensor(jumper):
         sim_model.load("spider")
     with pytest.raises(EmotError, match="no sensor 'nose'"):
         jumper.sensor_slice("nose")
+
+
+def test_senses_choose_the_terminals():
+    ch = sim_model.load("jumper", senses=("k0", "base_pos"))
+    assert ch.terminals == ("t", "k0", "base_pos[0]", "base_pos[1]", "base_pos[2]")
+    assert ch.sensor_slice("head_hit").stop > 0  # the fitness can still read any sensor
+    with pytest.raises(EmotError, match="no such sensor"):
+        sim_model.load("jumper", senses=("nose",))

@@ -24,6 +24,8 @@
   </default>
 
   <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.72 0.82 0.93" rgb2="0.97 0.98 1"
+             width="256" height="256"/>
     <texture name="grid" type="2d" builtin="checker" width="256" height="256"
              rgb1="0.82 0.84 0.86" rgb2="0.7 0.73 0.76"/>
     <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.05"/>

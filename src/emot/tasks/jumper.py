@@ -8,7 +8,10 @@
 
 The paper leaves three words informal; here they mean (see emot.tasks.terms):
 - distance: horizontal distance from the centre of the base to the target at the end;
-- timing ("do not be inactive"): the time before the base first moves 5 cm, / duration;
+- timing ("do not be inactive", "a penalty for too long idleness"): the fraction of frames
+  in which the base moves slower than 5 cm/s while still farther from the target than 10 %
+  of the initial distance (standing still at the goal is what the velocity sum rewards, so
+  it is not idleness);
 - sum of angles ("initially sum of angles is equal to zero"): mean |joint angle| in rad at
   the end (the start pose is the neutral pose, all angles 0);
 - sum of velocities ("stop after achieving the goal"): over the last second, mean |joint
@@ -19,8 +22,9 @@ floor or a wall) finds a contact.
 Senses: the paper's terminal set (Table 2): time, the joint angles k0..k3, the coordinates
 and velocity of the base, and the target's coordinates (seen from the bearing). The model's
 other sensors (joint speeds, the base's up axis, the head contact) are read by the fitness
-only. Measured: 3 of 6 seeds succeeded with these senses against 2 of 9 with every sensor
-(benchmarks/RESULTS.md).
+only. Measured on seeds 1-6 (benchmarks/RESULTS.md, "Jumper success"): every sensor and
+timing as idleness before the first move, 2 of 9 seeds; the paper's senses, 3 of 6; the
+paper's senses and timing as idleness away from the goal (this task), 4 of 6.
 """
 
 from __future__ import annotations
@@ -36,7 +40,7 @@ def measure(trace: TaskTrace) -> Measures:
     return {
         "distance": terms.normalized_distance(base, trace.site_position("target")),
         "head_hits": terms.collisions(trace.sensor("head_hit")),
-        "timing": terms.idleness(base, trace.time, trace.time[-1]),
+        "timing": terms.idleness(base, trace.site_position("target"), trace.time),
         "angle_sum": terms.angle_sum(trace.joint_angles()),
         "velocity_sum": terms.velocity_sum(trace.joint_speeds(), trace.time,
                                            linear=trace.sensor("base_vel")),

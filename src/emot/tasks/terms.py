@@ -50,13 +50,21 @@ def collisions(contact: np.ndarray) -> np.ndarray:
     return (onsets.sum(axis=1) + found[:, 0]).astype(np.float64)
 
 
-def idleness(position: np.ndarray, time: np.ndarray, duration: float,
-             threshold: float = 0.05) -> np.ndarray:
-    """Time before the body first moves `threshold` metres (horizontally) from where it
-    started, as a fraction of the duration: 1 if it never moves."""
-    moved = distance(position, position[:, :1], horizontal=True) > threshold  # [N, F]
-    first = np.where(moved.any(axis=1), moved.argmax(axis=1), position.shape[1] - 1)
-    return np.asarray(time)[first] / duration
+def idleness(position: np.ndarray, target: np.ndarray, time: np.ndarray,
+             speed: float = 0.05, near: float = 0.1) -> np.ndarray:
+    """Fraction of frames spent idle away from the goal: the body moves slower than `speed`
+    m/s (horizontally) while farther from the target than `near` times its initial distance.
+
+    Standing still *at* the goal is not idleness (the velocity sum rewards it); stopping
+    short of it, or waiting before setting off, is.
+    """
+    d = distance(position, np.asarray(target)[:, None, :])  # [N, F]
+    t = np.asarray(time)
+    moved = distance(position[:, 1:], position[:, :-1])
+    v = np.zeros_like(d)
+    v[:, 1:] = moved / np.maximum(np.diff(t), 1e-12)
+    idle = (v < speed) & (d > near * d[:, :1])
+    return idle.mean(axis=1)
 
 
 def angle_sum(angles: np.ndarray) -> np.ndarray:
