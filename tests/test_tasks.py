@@ -46,3 +46,19 @@ def test_phase_is_eq_5():
     assert Context(25, 100).phase == pytest.approx(0.5)
     assert terms.phase(50, 50) == 1.0
     assert terms.clamp(np.array([-1.0, 0.5, 3.0])).tolist() == [0.0, 0.5, 1.0]
+
+
+def test_unlimited_joints_are_wrapped():
+    from emot.sim.model import load
+    from emot.sim.rollout import Trace
+    from emot.tasks.base import Scenario, TaskTrace
+
+    ch = load("jumper")
+    qpos = np.zeros((1, 2, ch.model.nq))
+    k0 = ch.model.jnt_qposadr[ch.model.joint("k0").id]
+    k1 = ch.model.jnt_qposadr[ch.model.joint("k1").id]
+    qpos[0, 1, k0] = 2 * np.pi + 0.25  # the bearing spun a full turn and a bit
+    qpos[0, 1, k1] = 0.5
+    trace = Trace(np.array([0.0, 1.0]), {"qpos": qpos}, np.zeros(1, np.int8), np.zeros(1))
+    angles = TaskTrace(ch, trace, (Scenario(),), 1).joint_angles()
+    assert angles[0, 1, 0] == pytest.approx(0.25) and angles[0, 1, 1] == pytest.approx(0.5)

@@ -107,8 +107,17 @@ class TaskTrace:
         return m.jnt_dofadr[hinge]
 
     def joint_angles(self) -> np.ndarray:
-        """Angles of every hinge joint: `[N, F, J]` (0 is the model's neutral pose)."""
-        return self.field("qpos")[:, :, self.hinge_qpos_addresses()]
+        """Angles of every hinge joint: `[N, F, J]` (0 is the model's neutral pose).
+
+        A joint without limits (a bearing that may spin) is wrapped to [-pi, pi): turning it
+        a full circle brings it back to the same pose.
+        """
+        m = self.character.model
+        hinge = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE]
+        angles = self.field("qpos")[:, :, m.jnt_qposadr[hinge]]
+        free = ~m.jnt_limited[hinge].astype(bool)
+        angles[:, :, free] = (angles[:, :, free] + np.pi) % (2 * np.pi) - np.pi
+        return angles
 
     def joint_speeds(self) -> np.ndarray:
         """Angular velocities of every hinge joint: `[N, F, J]`."""
