@@ -22,9 +22,9 @@ floor or a wall) finds a contact.
 Senses: the paper's terminal set (Table 2): time, the joint angles k0..k3, the coordinates
 and velocity of the base, and the target's coordinates (seen from the bearing). The model's
 other sensors (joint speeds, the base's up axis, the head contact) are read by the fitness
-only. Measured on seeds 1-6 (benchmarks/RESULTS.md, "Jumper success"): every sensor and
-timing as idleness before the first move, 2 of 9 seeds; the paper's senses, 3 of 6; the
-paper's senses and timing as idleness away from the goal (this task), 4 of 6.
+only. Measured (benchmarks/RESULTS.md, "Jumper success"): every sensor and timing as
+idleness before the first move, 2 of 9 seeds; the paper's senses, 3 of 6; this task, 3 of 6
+(4 of 6 before the bearing's angle was wrapped); the paper reports 10 of 10.
 """
 
 from __future__ import annotations
