@@ -156,3 +156,33 @@ def test_user_task_errors_name_task_and_generation(tmp_path, body, message):
         runner.evolve(cfg.replace(TINY, task=str(path)), tmp_path / "run")
     assert "task 'reach', generation 1" in str(info.value)
     assert (tmp_path / "run" / "checkpoint" / "state.npz").exists()
+
+
+def test_corrupt_checkpoint_is_refused_with_one_line(tmp_path):
+    def stop(line):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(TINY, tmp_path / "run", hooks=(stop,))
+    state = tmp_path / "run" / "checkpoint" / "state.npz"
+    state.write_bytes(state.read_bytes()[:200])  # truncated
+    with pytest.raises(EmotError, match="corrupt") as info:
+        runner.resume(tmp_path / "run")
+    assert "\n" not in str(info.value)
+    with pytest.raises(EmotError, match="not a run folder"):
+        runner.resume(tmp_path)
+
+
+def test_unwritable_output_folder(tmp_path):
+    import os
+
+    if os.geteuid() == 0:
+        blocked = tmp_path / "file-not-folder"
+        blocked.write_text("")
+        target = blocked / "run"  # a path under a file cannot be created, even by root
+    else:
+        locked = tmp_path / "locked"
+        locked.mkdir(mode=0o500)
+        target = locked / "run"
+    with pytest.raises(EmotError, match="cannot write"):
+        runner.evolve(TINY, target)

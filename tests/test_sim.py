@@ -106,6 +106,7 @@ def test_unstable_simulation_is_flagged(jumper):
     trace = rollout(jumper, lambda x, out: out.fill(0.0), 3, 5, Recording(("qpos",)),
                     nthread=1, setup=setup)
     assert trace.status[2] == UNSTABLE and (trace.status[:2] == OK).all()
+    assert trace.warnings == {2: "BADQVEL"}  # captured per simulation
 
 
 def test_time_advances_by_the_timestep(jumper):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import os
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -64,7 +65,7 @@ def read(folder: Path) -> Checkpoint:
         with np.load(path, allow_pickle=False) as data:
             header = json.loads(str(data["header"]))
             pop = Population(data["genes"], data["dc"], data["constants"])
-    except (OSError, ValueError, KeyError) as exc:
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError) as exc:
         raise EmotError(f"{path}: the checkpoint is corrupt ({exc}); it cannot be resumed") \
             from None
     if header.get("format") != FORMAT:

@@ -37,6 +37,7 @@ class Evaluation:
     status: np.ndarray  # [P, S]
     simulated: int  # individuals simulated this generation
     cache_hits: int
+    warnings: dict[str, int] = field(default_factory=dict)  # MuJoCo warning -> simulations
 
 
 def take_programs(programs: Programs, index: np.ndarray) -> Programs:
@@ -81,6 +82,7 @@ class Evaluator:
 
     def evaluate(self, population: Population, context: Context) -> Evaluation:
         programs = compile_population(self.spec, population)
+        self._last_warnings: dict[str, int] = {}
         keys = [expressed_key(programs, i) for i in range(population.size)]
         cache = self.cache if self.use_cache else {}
         first: dict[bytes, int] = {}
@@ -106,12 +108,16 @@ class Evaluator:
         if not self.use_cache:
             cache.clear()
         return Evaluation(fitness, {n: v.reshape(-1, n_scen) for n, v in measures.items()},
-                          status.reshape(-1, n_scen), len(new), population.size - len(new))
+                          status.reshape(-1, n_scen), len(new), population.size - len(new),
+                          self._last_warnings)
 
     def _simulate(self, programs: Programs, keys: list[bytes], cache: dict,
                   generation: int) -> None:
         n_scen = len(self.task.scenarios)
         trace = simulate(self.character, self.task, programs, self.sim)
+        for text in trace.warnings.values():
+            for name in text.split(", "):
+                self._last_warnings[name] = self._last_warnings.get(name, 0) + 1
         view = TaskTrace(self.character, trace, self.task.scenarios, programs.shape[0])
         try:
             raw = self.task.measure(view)

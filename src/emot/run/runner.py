@@ -196,6 +196,8 @@ def log_line(run: Run, context: Context, ev: Evaluation, wall: float) -> dict[st
         "mean_adjusted": float(adj.mean()),
         "best_normalized": float(norm[best]),
         "flagged": int((ev.status != 0).any(axis=1).sum()),
+        "flagged_by": _flag_counts(ev.status),
+        "mujoco_warnings": ev.warnings,
         "simulated": ev.simulated,
         "cache_hits": ev.cache_hits,
         "best_success": None if success is None else bool(np.all(success)),
@@ -203,6 +205,14 @@ def log_line(run: Run, context: Context, ev: Evaluation, wall: float) -> dict[st
         "phase": context.phase,
         "wall_s": wall,
     }
+
+
+def _flag_counts(status: np.ndarray) -> dict[str, int]:
+    """Failed simulations by kind (see emot.sim.rollout.STATUS_NAMES)."""
+    from emot.sim.rollout import STATUS_NAMES
+
+    kinds, counts = np.unique(status[status != 0], return_counts=True)
+    return {STATUS_NAMES[int(k)]: int(c) for k, c in zip(kinds, counts, strict=True)}
 
 
 def _mean_measures(ev: Evaluation, i: int) -> dict[str, np.ndarray]:

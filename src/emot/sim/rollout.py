@@ -150,4 +150,12 @@ class _Loop:
             self.data[name][:, frame] = array
 
     def trace(self) -> Trace:
-        return Trace(self.times, self.data, self.status, self.failed_step)
+        return Trace(self.times, self.data, self.status, self.failed_step, self._warnings())
+
+    def _warnings(self) -> dict[int, str]:
+        """For each unstable simulation, the MuJoCo warnings it raised (e.g. BADQACC)."""
+        names = {int(w): name.removeprefix("mjWARN_")
+                 for name, w in mujoco.mjtWarning.__members__.items()}
+        counts = np.asarray(self.warnings)[:, :, 1]
+        return {int(i): ", ".join(names[w] for w in _BAD_WARNINGS if counts[i, w] > 0)
+                for i in np.flatnonzero(self.status == UNSTABLE)}
