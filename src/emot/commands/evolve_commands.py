@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import sys
 from pathlib import Path
 from typing import Any
@@ -32,6 +33,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
+    ev.add_argument("--dask", metavar="ADDRESS", help="simulate on a Dask cluster, e.g. "
+                    "tcp://HOST:8786 (pip install distributed)")
     ev.add_argument("--quiet", action="store_true", help="no progress output")
     ev.add_argument("--no-video", action="store_true", help="skip best.mp4 at the end")
     ev.add_argument("--no-glb", action="store_true", help="skip best.glb at the end")
@@ -39,6 +42,7 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.set_defaults(handler=evolve)
     rs = sub.add_parser("resume", help="continue an interrupted run")
     rs.add_argument("run", type=Path)
+    rs.add_argument("--dask", metavar="ADDRESS")
     rs.add_argument("--quiet", action="store_true")
     rs.add_argument("--no-video", action="store_true")
     rs.add_argument("--no-glb", action="store_true")
@@ -72,12 +76,13 @@ def evolve(args: argparse.Namespace) -> int:
     config = resolve_config(args)
     name = Path(config.task).stem
     out = args.out or Path("runs") / f"{name}-seed{config.seed}"
-    with Progress(config.generations, args.quiet) as progress:
+    with Progress(config.generations, args.quiet) as progress, _executor(args) as executor:
         try:
             if args.resume:
-                result = runner.resume(out, hooks=(progress.update,))
+                result = runner.resume(out, hooks=(progress.update,), executor=executor)
             else:
-                result = runner.evolve(config, out, force=args.force, hooks=(progress.update,))
+                result = runner.evolve(config, out, force=args.force, hooks=(progress.update,),
+                                       executor=executor)
         except KeyboardInterrupt:
             return _interrupted(out)
     summary(result)
@@ -89,9 +94,10 @@ def resume(args: argparse.Namespace) -> int:
     config = cfg.load(args.run / "config.toml") if (args.run / "config.toml").exists() else None
     if (args.run / "best.json").exists():
         raise EmotError(f"{args.run} is finished (best.json exists); nothing to resume")
-    with Progress(config.generations if config else 0, args.quiet) as progress:
+    with Progress(config.generations if config else 0, args.quiet) as progress, \
+            _executor(args) as executor:
         try:
-            result = runner.resume(args.run, hooks=(progress.update,))
+            result = runner.resume(args.run, hooks=(progress.update,), executor=executor)
         except KeyboardInterrupt:
             return _interrupted(args.run)
     summary(result)
@@ -107,6 +113,27 @@ def write_artifacts(folder: Path, args: argparse.Namespace) -> None:
     for fmt, skipped in skip.items():
         if not skipped:
             print(f"wrote {export(folder, fmt)}")
+
+
+@contextlib.contextmanager
+def _executor(args: argparse.Namespace):
+    """A Dask client's executor for --dask ADDRESS, else None (local simulation)."""
+    if not args.dask:
+        yield None
+        return
+    try:
+        from distributed import Client
+    except ImportError:
+        raise EmotError("--dask needs the distributed package: pip install distributed") \
+            from None
+    try:
+        client = Client(args.dask, timeout="10s")
+    except (OSError, TimeoutError) as exc:
+        raise EmotError(f"cannot reach the Dask scheduler at {args.dask}: {exc}") from None
+    try:
+        yield client.get_executor()
+    finally:
+        client.close()
 
 
 def _interrupted(folder: Path) -> int:

@@ -9,6 +9,7 @@ reused and only the score (which may depend on the generation) is recomputed.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -66,14 +67,35 @@ def simulate(character: Character, task: Task, programs: Programs, sim: Simulati
                    sim.control_interval, sim.threads or None, setup if needs_setup else None)
 
 
+def measure_programs(character: Character, task: Task, programs: Programs, sim: Simulation,
+                     generation: int) -> tuple[dict[str, np.ndarray], np.ndarray, dict[int, str]]:
+    """Simulate `programs` in every scenario and measure: (measures, status, warnings), one
+    row per simulation. The same function runs locally and on Dask workers."""
+    n_scen = len(task.scenarios)
+    trace = simulate(character, task, programs, sim)
+    view = TaskTrace(character, trace, task.scenarios, programs.shape[0])
+    try:
+        raw = task.measure(view)
+    except Exception as exc:
+        raise UserTaskError(f"task {task.name!r}, generation {generation}: measure() "
+                            f"raised {type(exc).__name__}: {exc}") from exc
+    measures = check_measures(task, raw, programs.shape[0] * n_scen, generation)
+    return measures, trace.status, trace.warnings
+
+
 @dataclass
 class Evaluator:
+    """Fitness of populations; new phenotypes are simulated locally or, given an
+    `executor` (e.g. a Dask client's), in chunks on its workers."""
+
     task: Task
     character: Character
     spec: GenomeSpec
     sim: Simulation
     use_cache: bool = True
     cache: dict[bytes, tuple[dict[str, np.ndarray], np.ndarray]] = field(default_factory=dict)
+    executor: Any = None  # a concurrent.futures.Executor
+    task_ref: str = ""  # how workers find the task: a packaged name or a file path
 
     def __post_init__(self) -> None:
         if self.spec.n_genes != self.character.model.nu:
@@ -114,21 +136,22 @@ class Evaluator:
     def _simulate(self, programs: Programs, keys: list[bytes], cache: dict,
                   generation: int) -> None:
         n_scen = len(self.task.scenarios)
-        trace = simulate(self.character, self.task, programs, self.sim)
-        for text in trace.warnings.values():
-            for name in text.split(", "):
-                self._last_warnings[name] = self._last_warnings.get(name, 0) + 1
-        view = TaskTrace(self.character, trace, self.task.scenarios, programs.shape[0])
-        try:
-            raw = self.task.measure(view)
-        except Exception as exc:
-            raise UserTaskError(f"task {self.task.name!r}, generation {generation}: measure() "
-                                f"raised {type(exc).__name__}: {exc}") from exc
-        measures = check_measures(self.task, raw, programs.shape[0] * n_scen, generation)
-        for i, key in enumerate(keys):
-            rows = slice(i * n_scen, (i + 1) * n_scen)
-            cache[key] = ({n: v[rows].copy() for n, v in measures.items()},
-                          trace.status[rows].copy())
+        if self.executor is None:
+            results = [measure_programs(self.character, self.task, programs, self.sim,
+                                        generation)]
+            offsets = [0]
+        else:
+            from emot.run.distributed import measure_remote
+
+            results, offsets = measure_remote(self, programs, generation)
+        for (measures, status, warnings), offset in zip(results, offsets, strict=True):
+            for text in warnings.values():
+                for name in text.split(", "):
+                    self._last_warnings[name] = self._last_warnings.get(name, 0) + 1
+            for i in range(status.shape[0] // n_scen):
+                rows = slice(i * n_scen, (i + 1) * n_scen)
+                cache[keys[offset + i]] = ({n: v[rows].copy() for n, v in measures.items()},
+                                           status[rows].copy())
 
 
 class UserTaskError(RuntimeError):

@@ -45,11 +45,14 @@ class Run:
     character: Character
     engine: Engine
     sim: Simulation
+    executor: Any = None  # a concurrent.futures.Executor for the simulations (e.g. Dask)
+    task_given: bool = False  # the task came as an object, not as config.task
     evaluator: Evaluator = field(init=False)
 
     def __post_init__(self) -> None:
         self.evaluator = Evaluator(self.task, self.character, self.engine.spec, self.sim,
-                                   self.config.cache)
+                                   self.config.cache, executor=self.executor,
+                                   task_ref="" if self.task_given else self.config.task)
 
     @property
     def duration(self) -> float:
@@ -69,7 +72,8 @@ class RunResult:
 
 
 def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
-          task: Task | None = None) -> Run:
+          task: Task | None = None, executor: Any = None) -> Run:
+    given = task is not None
     task = task or load_task(config.task)
     if xml is None:
         xml = load(config.character or task.character, task.senses).xml
@@ -84,7 +88,7 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
         raise EmotError(f"duration {duration} s is shorter than one timestep")
     sim = Simulation(n_steps, config.frame_every or task.frame_every, config.control_interval,
                      config.threads)
-    return Run(folder, config, task, character, Engine(spec, config.gep), sim)
+    return Run(folder, config, task, character, Engine(spec, config.gep), sim, executor, given)
 
 
 def prepare_folder(folder: Path, force: bool) -> None:
@@ -106,10 +110,13 @@ def prepare_folder(folder: Path, force: bool) -> None:
 
 
 def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
-           hooks: tuple[Hook, ...] = (), task: Task | None = None) -> RunResult:
-    """Start a run in `folder` and evolve to the end (`task` overrides `config.task`)."""
+           hooks: tuple[Hook, ...] = (), task: Task | None = None, executor: Any = None
+           ) -> RunResult:
+    """Start a run in `folder` and evolve to the end (`task` overrides `config.task`;
+    `executor` runs the simulations, e.g. on Dask workers)."""
     folder = Path(folder)
-    run = build(folder, config, task=task)  # fail on bad input before touching the folder
+    # fail on bad input before touching the folder
+    run = build(folder, config, task=task, executor=executor)
     prepare_folder(folder, force)
     (folder / "config.toml").write_text(cfg.dumps(config))
     (folder / "model.xml").write_text(run.character.xml)
@@ -121,14 +128,14 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
     return _loop(run, state, rng, hooks)
 
 
-def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None
-           ) -> RunResult:
+def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
+           executor: Any = None) -> RunResult:
     """Continue a run from its last checkpoint (pass `task` if it was given as an object)."""
     folder = Path(folder)
     if not (folder / "config.toml").exists():
         raise EmotError(f"{folder} is not a run folder (no config.toml)")
     config = cfg.load(folder / "config.toml")
-    run = build(folder, config, (folder / "model.xml").read_text(), task)
+    run = build(folder, config, (folder / "model.xml").read_text(), task, executor)
     ck = checkpoint.read(folder / "checkpoint")
     if ck.state.population.genes.shape[1:] != (run.engine.spec.n_genes,
                                                run.engine.spec.gene_length):

@@ -1,0 +1,77 @@
+"""Evaluation on a cluster: a generation's new phenotypes in chunks on an Executor's workers.
+
+Any `concurrent.futures.Executor` works; with Dask, `Client(address).get_executor()`. Each
+worker rebuilds the character from the run's exact MJCF text and loads the task by the same
+reference the run used (a packaged name, or a task file at the same path on every machine),
+caching both per process. Simulations are independent and deterministic, so the result is
+identical to a local evaluation, whatever the chunking.
+"""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from emot.gep.karva import Programs
+from emot.run.evaluate import Simulation, measure_programs
+from emot.sim.model import Character, from_xml
+from emot.tasks.base import Task
+from emot.tasks.loader import load_task
+
+
+@dataclass(frozen=True)
+class Job:
+    xml: str
+    task: str | Task  # a reference workers can load, or the Task itself (pickled)
+    senses: tuple[str, ...] | None
+    sim: Simulation
+    op: np.ndarray
+    arg: np.ndarray
+    value: np.ndarray
+    size: np.ndarray
+    generation: int
+
+
+@functools.lru_cache(maxsize=4)
+def _character(xml: str, senses: tuple[str, ...] | None) -> Character:
+    return from_xml(xml, "model.xml", senses)
+
+
+@functools.lru_cache(maxsize=4)
+def _task(ref: str) -> Task:
+    return load_task(ref)
+
+
+def run_job(job: Job) -> tuple[dict[str, np.ndarray], np.ndarray, dict[int, str]]:
+    """What a worker does: simulate and measure one chunk."""
+    task = _task(job.task) if isinstance(job.task, str) else job.task
+    programs = Programs(job.op, job.arg, job.value, job.size)
+    return measure_programs(_character(job.xml, job.senses), task, programs, job.sim,
+                            job.generation)
+
+
+def _workers(executor: Any) -> int:
+    client = getattr(executor, "_client", None)  # Dask's ClientExecutor
+    if client is not None:
+        return max(1, len(client.scheduler_info().get("workers", {})))
+    return max(1, getattr(executor, "_max_workers", 1))
+
+
+def measure_remote(evaluator, programs: Programs, generation: int):
+    """Chunks of `programs` measured on the evaluator's executor: (results, offsets)."""
+    n = programs.shape[0]
+    chunks = np.array_split(np.arange(n), min(n, _workers(evaluator.executor)))
+    task = evaluator.task_ref or evaluator.task
+    jobs, offsets = [], []
+    for idx in chunks:
+        if idx.size == 0:
+            continue
+        jobs.append(Job(evaluator.character.xml, task, evaluator.task.senses, evaluator.sim,
+                        programs.op[idx], programs.arg[idx], programs.value[idx],
+                        programs.size[idx], generation))
+        offsets.append(int(idx[0]))
+    futures = [evaluator.executor.submit(run_job, job) for job in jobs]
+    return [f.result() for f in futures], offsets
