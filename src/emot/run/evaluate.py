@@ -70,16 +70,26 @@ def simulate(character: Character, task: Task, programs: Programs, sim: Simulati
 def measure_programs(character: Character, task: Task, programs: Programs, sim: Simulation,
                      generation: int) -> tuple[dict[str, np.ndarray], np.ndarray, dict[int, str]]:
     """Simulate `programs` in every scenario and measure: (measures, status, warnings), one
-    row per simulation. The same function runs locally and on Dask workers."""
+    row per simulation. The same function runs locally and on Dask workers.
+
+    `measure` sees one individual (its scenarios) at a time: numpy's reductions can differ
+    in the last bit with an array's shape, so measuring the whole batch at once would make a
+    value depend on which other individuals shared the batch (the cache, the chunking).
+    """
     n_scen = len(task.scenarios)
     trace = simulate(character, task, programs, sim)
-    view = TaskTrace(character, trace, task.scenarios, programs.shape[0])
-    try:
-        raw = task.measure(view)
-    except Exception as exc:
-        raise UserTaskError(f"task {task.name!r}, generation {generation}: measure() "
-                            f"raised {type(exc).__name__}: {exc}") from exc
-    measures = check_measures(task, raw, programs.shape[0] * n_scen, generation)
+    parts = []
+    for i in range(programs.shape[0]):
+        rows = slice(i * n_scen, (i + 1) * n_scen)
+        one = Trace(trace.time, {k: v[rows] for k, v in trace.data.items()},
+                    trace.status[rows], trace.failed_step[rows])
+        try:
+            raw = task.measure(TaskTrace(character, one, task.scenarios, 1))
+        except Exception as exc:
+            raise UserTaskError(f"task {task.name!r}, generation {generation}: measure() "
+                                f"raised {type(exc).__name__}: {exc}") from exc
+        parts.append(check_measures(task, raw, n_scen, generation))
+    measures = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
     return measures, trace.status, trace.warnings
 
 
