@@ -33,6 +33,7 @@ class RunConfig:
     functions: tuple[str, ...] = EMOT_FUNCTIONS
     constants: int = 10  # random numerical constants per gene (GEP-RNC)
     constant_range: tuple[float, float] = (-6.0, 6.0)
+    function_probability: float = 0.5  # chance that a head symbol is a function (init, mutation)
     duration: float = 0.0  # seconds; 0 means the task's
     frame_every: int = 0  # physics steps per recorded frame; 0 means the task's
     control_interval: int = 1  # physics steps per control step
@@ -58,6 +59,9 @@ def check(c: RunConfig) -> None:
         raise EmotError(f"threads must be >= 0 (0: all cores), not {c.threads}")
     if c.constants < 0:
         raise EmotError(f"constants must be >= 0, not {c.constants}")
+    if not 0.0 <= c.function_probability <= 1.0:
+        raise EmotError(f"function_probability must be within [0, 1], not "
+                        f"{c.function_probability}")
 
 
 def to_dict(c: RunConfig) -> dict[str, Any]:

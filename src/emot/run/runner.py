@@ -81,7 +81,8 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
     character = from_xml(xml, str(folder / "model.xml"), task.senses)
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,
                       n_genes=character.model.nu, n_constants=config.constants,
-                      constant_range=config.constant_range)
+                      constant_range=config.constant_range,
+                      function_probability=config.function_probability)
     duration = config.duration or task.duration
     n_steps = round(duration / character.model.opt.timestep)
     if n_steps < 1:
