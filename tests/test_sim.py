@@ -154,3 +154,13 @@ def test_senses_choose_the_terminals():
     assert ch.sensor_slice("head_hit").stop > 0  # the fitness can still read any sensor
     with pytest.raises(EmotError, match="no such sensor"):
         sim_model.load("jumper", senses=("nose",))
+
+
+def test_mujoco_warnings_are_not_printed(jumper, capfd):
+    def setup(batch):
+        batch.bind("qvel")[1] = 1e30
+
+    trace = rollout(jumper, lambda x, out: out.fill(0.0), 2, 3, Recording(("qpos",)),
+                    nthread=1, setup=setup)
+    assert trace.status[1] == UNSTABLE
+    assert "WARNING" not in capfd.readouterr().err

@@ -13,6 +13,7 @@ that step on (its remaining frames repeat its last one); the others go on.
 
 from __future__ import annotations
 
+import contextlib
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -78,20 +79,34 @@ def rollout(character: Character, policy: Policy, n_sim: int, n_steps: int,
             ) -> Trace:
     """Simulate `n_sim` closed loops for `n_steps` physics steps."""
     model = character.model
-    batch = Batch(model, n_sim, nthread=nthread or default_threads(), persistent=True)
-    batch.reset()
-    if setup is not None:
-        setup(batch)
-        batch.forward()
-    loop = _Loop(character, batch, n_sim, recording, n_frames(n_steps, recording.every))
-    loop.record(0)
-    for step in range(n_steps):
-        if step % control_interval == 0:
-            loop.control(policy, step)
-        loop.advance(step)
-        if (step + 1) % recording.every == 0:
-            loop.record((step + 1) // recording.every)
-    return loop.trace()
+    with _mujoco_warnings_as_data():
+        batch = Batch(model, n_sim, nthread=nthread or default_threads(), persistent=True)
+        batch.reset()
+        if setup is not None:
+            setup(batch)
+            batch.forward()
+        loop = _Loop(character, batch, n_sim, recording, n_frames(n_steps, recording.every))
+        loop.record(0)
+        for step in range(n_steps):
+            if step % control_interval == 0:
+                loop.control(policy, step)
+            loop.advance(step)
+            if (step + 1) % recording.every == 0:
+                loop.record((step + 1) // recording.every)
+        return loop.trace()
+
+
+@contextlib.contextmanager
+def _mujoco_warnings_as_data():
+    """MuJoCo prints each warning (e.g. "Nan, Inf or huge value in QACC") to stderr; during a
+    rollout they are data instead (the per-simulation counters flag the individual), so its
+    handler is replaced by one that keeps quiet, and restored afterwards."""
+    previous = mujoco.get_mju_user_warning()
+    mujoco.set_mju_user_warning(lambda message: None)
+    try:
+        yield
+    finally:
+        mujoco.set_mju_user_warning(previous)
 
 
 class _Loop:
