@@ -1,6 +1,7 @@
 """Run configuration: frozen dataclasses that round-trip through TOML.
 
-Defaults are the EMOT paper's Table 2: population 100, 50 generations, head 10, tournament 6,
+Defaults are the EMOT paper's Table 2 (what it leaves unstated, e.g. the share of functions
+in random heads, was measured): population 100, 50 generations, head 10, tournament 6,
 mutation 0.01, IS and RIS 0.1 with lengths 1-4, gene transposition 0.05, one-point 0.2,
 two-point 0.5, gene recombination 0.1, constant mutation 0.05, constant tuning 0.9,
 constants -6..6, functions + - * / IfNeg; the simulation (20 s at 0.01 s, 2000 slots) comes
@@ -33,7 +34,10 @@ class RunConfig:
     functions: tuple[str, ...] = EMOT_FUNCTIONS
     constants: int = 10  # random numerical constants per gene (GEP-RNC)
     constant_range: tuple[float, float] = (-6.0, 6.0)
-    function_probability: float = 0.5  # chance that a head symbol is a function (init, mutation)
+    # Chance that a head symbol is a function (initial population and head mutation); the
+    # paper leaves it unstated. Measured on the Jumper, seeds 1-6: 0.25 -> 1, 0.5 -> 3,
+    # 0.75 -> 5 successes (benchmarks/RESULTS.md).
+    function_probability: float = 0.75
     duration: float = 0.0  # seconds; 0 means the task's
     frame_every: int = 0  # physics steps per recorded frame; 0 means the task's
     control_interval: int = 1  # physics steps per control step

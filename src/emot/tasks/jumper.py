@@ -24,7 +24,8 @@ and velocity of the base, and the target's coordinates (seen from the bearing). 
 other sensors (joint speeds, the base's up axis, the head contact) are read by the fitness
 only. Measured (benchmarks/RESULTS.md, "Jumper success"): every sensor and timing as
 idleness before the first move, 2 of 9 seeds; the paper's senses, 3 of 6; this task, 3 of 6
-(4 of 6 before the bearing's angle was wrapped); the paper reports 10 of 10.
+with half of the random head symbols functions, 5 of 6 with three quarters (the default);
+the paper reports 10 of 10.
 """
 
 from __future__ import annotations
