@@ -186,3 +186,24 @@ def test_unwritable_output_folder(tmp_path):
         target = locked / "run"
     with pytest.raises(EmotError, match="cannot write"):
         runner.evolve(TINY, target)
+
+
+def test_resume_works_after_fixing_the_task(tmp_path):
+    broken = user_task(tmp_path, 'return {"h": 1 / 0}')
+    with pytest.raises(UserTaskError, match="ZeroDivisionError"):
+        runner.evolve(cfg.replace(TINY, task=str(broken)), tmp_path / "run")
+    user_task(tmp_path, 'return {"h": np.abs(trace.sensor("base_pos")[:, -1, 2])}')  # fixed
+    result = runner.resume(tmp_path / "run")
+    assert [x["generation"] for x in result.log] == [1, 2, 3, 4]
+
+
+def test_incompatible_checkpoint(tmp_path):
+    def stop(line):
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(TINY, tmp_path / "run", hooks=(stop,))
+    config = tmp_path / "run" / "config.toml"
+    config.write_text(config.read_text().replace("head = 5", "head = 7"))
+    with pytest.raises(EmotError, match="does not fit the run's config"):
+        runner.resume(tmp_path / "run")
