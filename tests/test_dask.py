@@ -36,5 +36,10 @@ def test_cli_dask_address(tmp_path):
                                  str(tmp_path / "dask"), "--dask", cluster.scheduler_address],
                                 capture_output=True, text=True)
     assert remote.returncode == 0, remote.stderr
-    a, b = (json.loads((tmp_path / x / "best.json").read_text()) for x in ("local", "dask"))
-    assert a == b
+    workers = subprocess.run([sys.executable, "-m", "emot.cli", *args, "--out",
+                              str(tmp_path / "workers"), "--workers", "2"],
+                             capture_output=True, text=True)
+    assert workers.returncode == 0, workers.stderr
+    a, b, c = (json.loads((tmp_path / x / "best.json").read_text())
+               for x in ("local", "dask", "workers"))
+    assert a == b == c

@@ -35,6 +35,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     "even one whose programs were already simulated")
     ev.add_argument("--dask", metavar="ADDRESS", help="simulate on a Dask cluster, e.g. "
                     "tcp://HOST:8786 (pip install distributed)")
+    ev.add_argument("--workers", type=int, help="simulate in N local worker processes "
+                    "(a Dask LocalCluster; default: one process, --threads threads)")
     ev.add_argument("--quiet", action="store_true", help="no progress output")
     ev.add_argument("--no-video", action="store_true", help="skip best.mp4 at the end")
     ev.add_argument("--no-glb", action="store_true", help="skip best.glb at the end")
@@ -43,6 +45,7 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     rs = sub.add_parser("resume", help="continue an interrupted run")
     rs.add_argument("run", type=Path)
     rs.add_argument("--dask", metavar="ADDRESS")
+    rs.add_argument("--workers", type=int)
     rs.add_argument("--quiet", action="store_true")
     rs.add_argument("--no-video", action="store_true")
     rs.add_argument("--no-glb", action="store_true")
@@ -74,6 +77,10 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
 
 def evolve(args: argparse.Namespace) -> int:
     config = resolve_config(args)
+    if args.workers and args.threads is None:  # share the cores among local workers
+        from emot.sim.rollout import default_threads
+
+        config = cfg.replace(config, threads=max(1, default_threads() // args.workers))
     name = Path(config.task).stem
     out = args.out or Path("runs") / f"{name}-seed{config.seed}"
     with Progress(config.generations, args.quiet) as progress, _executor(args) as executor:
@@ -117,23 +124,32 @@ def write_artifacts(folder: Path, args: argparse.Namespace) -> None:
 
 @contextlib.contextmanager
 def _executor(args: argparse.Namespace):
-    """A Dask client's executor for --dask ADDRESS, else None (local simulation)."""
-    if not args.dask:
+    """A Dask client's executor for --dask ADDRESS or --workers N, else None (local)."""
+    if not args.dask and not args.workers:
         yield None
         return
+    if args.dask and args.workers:
+        raise EmotError("give --dask ADDRESS or --workers N, not both")
+    if args.workers is not None and args.workers < 1:
+        raise EmotError(f"--workers must be at least 1, not {args.workers}")
     try:
-        from distributed import Client
+        from distributed import Client, LocalCluster
     except ImportError:
-        raise EmotError("--dask needs the distributed package: pip install distributed") \
-            from None
-    try:
-        client = Client(args.dask, timeout="10s")
-    except (OSError, TimeoutError) as exc:
-        raise EmotError(f"cannot reach the Dask scheduler at {args.dask}: {exc}") from None
-    try:
+        raise EmotError("--dask and --workers need the distributed package: "
+                        "pip install distributed") from None
+    with contextlib.ExitStack() as stack:
+        if args.workers:
+            cluster = stack.enter_context(LocalCluster(
+                n_workers=args.workers, threads_per_worker=1, processes=True,
+                dashboard_address=None))
+            address = cluster.scheduler_address
+        else:
+            address = args.dask
+        try:
+            client = stack.enter_context(Client(address, timeout="10s"))
+        except (OSError, TimeoutError) as exc:
+            raise EmotError(f"cannot reach the Dask scheduler at {address}: {exc}") from None
         yield client.get_executor()
-    finally:
-        client.close()
 
 
 def _interrupted(folder: Path) -> int:
