@@ -14,6 +14,7 @@ mutation, constant tuning). Each operator runs at its own rate on the selected c
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numba
 import numpy as np
@@ -91,6 +92,14 @@ class Engine:
     spec: GenomeSpec
     config: GepConfig = GepConfig()
 
+    @cached_property
+    def _rates(self) -> np.ndarray:
+        return _rates(self.config)
+
+    @cached_property
+    def _lengths(self) -> np.ndarray:
+        return np.asarray(self.config.transposition_lengths, np.int64)
+
     def init(self, rng: np.random.Generator) -> GepState:
         """A random initial population (generation 0)."""
         return GepState(random_population(rng, self.spec, self.config.population_size), 0)
@@ -117,9 +126,8 @@ class Engine:
             rand.seed_from(rng), pop.genes, pop.dc, pop.constants,
             np.ascontiguousarray(weights, np.float64), elites,
             c.selection == "tournament", c.tournament_size, spec.head, spec.n_functions,
-            spec.n_symbols, spec.function_probability, spec.n_constants, lo, hi,
-            spec.integer_constants, _rates(c), np.asarray(c.transposition_lengths, np.int64),
-            c.tuning_scale)
+            spec.n_symbols, spec.head_function_probability, spec.n_constants, lo, hi,
+            spec.integer_constants, self._rates, self._lengths, c.tuning_scale)
         return GepState(Population(genes, dc, consts), state.generation + 1)
 
     def tell_stepwise(self, rng: np.random.Generator, state: GepState,
@@ -148,7 +156,8 @@ def _checked_fitness(standardized: np.ndarray, size: int) -> np.ndarray:
     std = np.asarray(standardized, dtype=np.float64)
     if std.shape != (size,):
         raise ValueError(f"fitness has shape {std.shape}, expected ({size},)")
-    return np.where(np.isfinite(std), std, np.inf)
+    finite = np.isfinite(std)
+    return std if finite.all() else np.where(finite, std, np.inf)
 
 
 def modify(rng: np.random.Generator, spec: GenomeSpec, c: GepConfig, pop: Population
@@ -161,7 +170,7 @@ def modify(rng: np.random.Generator, spec: GenomeSpec, c: GepConfig, pop: Popula
     out = pop.copy()
     lo, hi = spec.constant_range
     _modify_kernel(rand.seed_from(rng), out.genes, out.dc, out.constants, spec.head,
-                   spec.n_functions, spec.n_symbols, spec.function_probability,
+                   spec.n_functions, spec.n_symbols, spec.head_function_probability,
                    spec.n_constants, lo, hi, spec.integer_constants, _rates(c),
                    np.asarray(c.transposition_lengths, np.int64), c.tuning_scale)
     return out
@@ -193,7 +202,7 @@ def _modify_with(state: np.ndarray, spec: GenomeSpec, c: GepConfig, out: Populat
     lengths = np.asarray(c.transposition_lengths, np.int64)
     lo, hi = spec.constant_range
     mutation.mutate_kernel(state, g, spec.head, spec.n_functions, spec.n_symbols,
-                           spec.function_probability, r[0])
+                           spec.head_function_probability, r[0])
     transposition.transpose_is_kernel(state, g, spec.head, r[1], lengths)
     transposition.transpose_ris_kernel(state, g, spec.head, spec.n_functions, r[2], lengths)
     transposition.transpose_gene_kernel(state, g, d, k, r[3])

@@ -30,7 +30,9 @@ class GenomeSpec:
     n_constants: int = 0  # size of each gene's constant array; 0 disables GEP-RNC
     constant_range: tuple[float, float] = (-6.0, 6.0)
     integer_constants: bool = False
-    function_probability: float = 0.5  # chance that a head symbol is a function (init, mutation)
+    # Chance that a random head symbol (initial population, head mutation) is a function;
+    # None: every symbol equally likely, as Ferreira defines it (= functions / symbols).
+    function_probability: float | None = None
     primitives: tuple[Primitive, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
@@ -39,6 +41,13 @@ class GenomeSpec:
         object.__setattr__(self, "constant_range", tuple(float(v) for v in self.constant_range))
         object.__setattr__(self, "primitives", resolve(self.functions))
         _check_spec(self)
+
+    @property
+    def head_function_probability(self) -> float:
+        """The effective chance of a function in a random head symbol."""
+        if self.function_probability is None:
+            return self.n_functions / self.n_symbols
+        return self.function_probability
 
     @property
     def n_functions(self) -> int:
@@ -111,7 +120,7 @@ def _check_spec(spec: GenomeSpec) -> None:
     lo, hi = spec.constant_range
     if not lo <= hi:
         raise ValueError(f"constant range {lo}..{hi} is empty; write it as LOW,HIGH")
-    if not 0.0 <= spec.function_probability <= 1.0:
+    if spec.function_probability is not None and not 0.0 <= spec.function_probability <= 1.0:
         raise ValueError("function_probability must be within [0, 1]")
 
 
@@ -137,8 +146,8 @@ class Population:
 
 
 def random_head_symbols(rng: np.random.Generator, spec: GenomeSpec, shape: tuple) -> np.ndarray:
-    """Head symbols: a function with `function_probability`, else a terminal, uniformly."""
-    is_function = rng.random(shape) < spec.function_probability
+    """Head symbols: a function with the spec's probability, else a terminal, uniformly."""
+    is_function = rng.random(shape) < spec.head_function_probability
     functions = rng.integers(0, spec.n_functions, shape)
     terminals = rng.integers(spec.n_functions, spec.n_symbols, shape)
     return np.where(is_function, functions, terminals).astype(SYMBOL_DTYPE)

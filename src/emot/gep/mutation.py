@@ -116,7 +116,7 @@ def mutate(rng: np.random.Generator, spec: GenomeSpec, pop: Population, rate: fl
     """Point mutations of the genes: head any symbol, tail terminals only."""
     genes = pop.genes.copy()
     mutate_kernel(rand.seed_from(rng), genes, spec.head, spec.n_functions, spec.n_symbols,
-                  spec.function_probability, rate)
+                  spec.head_function_probability, rate)
     return Population(genes, pop.dc, pop.constants)
 
 
