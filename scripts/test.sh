@@ -13,5 +13,5 @@ fi
 if [ ! -d tests/js/node_modules/gltf-validator ]; then
   (cd tests/js && npm ci --no-audit --no-fund --loglevel=error)
 fi
-.venv/bin/ruff check src tests benchmarks examples
+.venv/bin/ruff check src tests benchmarks examples experiments
 .venv/bin/python -m pytest "$@"
