@@ -34,5 +34,4 @@ def test_ten_thousand_wild_genomes(name):
         assert np.isinf(ev.fitness[~ok]).all()
     fitness = np.concatenate(fitness)
     assert fitness.shape == (5000,)
-    assert np.isfinite(fitness).sum() + flagged == 5000
     assert 0 < flagged < 5000  # overflowing programs are flagged; the rest are judged

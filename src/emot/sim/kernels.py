@@ -13,6 +13,11 @@ OK, NONFINITE_OUTPUT, NONFINITE_STATE, UNSTABLE = 0, 1, 2, 3
 
 
 @numba.njit(cache=True)
+def _finite(row):
+    return np.isfinite(row).all()
+
+
+@numba.njit(cache=True)
 def apply_controls(out, lo, hi, status, failed_step, step, ctrl):
     """Clip outputs to [lo, hi] into ctrl for simulations still running; an output that is
     not finite flags its simulation. Returns the number newly flagged."""
@@ -21,11 +26,7 @@ def apply_controls(out, lo, hi, status, failed_step, step, ctrl):
     for i in range(n):
         if status[i] != OK:
             continue
-        finite = True
-        for j in range(nu):
-            if not np.isfinite(out[i, j]):
-                finite = False
-        if not finite:
+        if not _finite(out[i]):
             status[i] = NONFINITE_OUTPUT
             failed_step[i] = step
             flagged += 1
@@ -52,14 +53,7 @@ def check_state(qpos, qvel, warnings, bad, counts, status, failed_step, step):
             failed_step[i] = step
             flagged += 1
             continue
-        finite = True
-        for k in range(qpos.shape[1]):
-            if not np.isfinite(qpos[i, k]):
-                finite = False
-        for k in range(qvel.shape[1]):
-            if not np.isfinite(qvel[i, k]):
-                finite = False
-        if not finite:
+        if not (_finite(qpos[i]) and _finite(qvel[i])):
             status[i] = NONFINITE_STATE
             failed_step[i] = step
             flagged += 1
