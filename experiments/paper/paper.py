@@ -1,0 +1,182 @@
+"""The EMOT paper's experiments (§4): Fig. 7 (10 runs), Figs. 8-9 (head length), Fig. 10
+(population size), the phase's P (maximal generations) and Madzia (10 runs).
+
+    .venv/bin/python experiments/paper/paper.py [EXPERIMENT ...] [--quick] [--workers N]
+        [--dask tcp://HOST:8786] [--root DIR]
+
+EXPERIMENT is any of fig7 heads population phase madzia (default: all, in that order). Runs are
+cached per (config, seed) in ROOT/results (summaries, committed) and ROOT/runs (run folders,
+ignored), so an interrupted sweep continues; `report` redraws the figures and tables from
+the cache without running anything. Every run uses the paper's Table 2 (emot's defaults)
+except the swept parameter; seeds 1..10.
+
+Fitness in the figures is the adjusted fitness 1 / (1 + standardized) of the best individual
+at the last generation, where the phase is 1 whatever P is (1 is ideal, 0 the worst: the
+paper's "normalized" scale). Success is the task's own definition (emot.tasks.jumper and
+emot.tasks.madzia): Jumper within 10 % of the initial distance and no head collision;
+Madzia over the box within 5 % of the start distance, the trunk never touching the floor.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from emot.run import config as cfg
+from emot.run.sweep import run_sweep
+
+HERE = Path(__file__).resolve().parent
+SEEDS = tuple(range(1, 11))
+
+
+@dataclass(frozen=True)
+class Experiment:
+    name: str
+    title: str
+    axis: str  # the swept RunConfig field ("" for repeats of one config)
+    values: tuple[Any, ...] = (None,)
+    task: str = "jumper"
+    paper: dict[Any, str] = field(default_factory=dict)  # the paper's figure per value
+
+
+EXPERIMENTS = {e.name: e for e in (
+    Experiment("fig7", "Fig. 7: Jumper, 10 runs with the paper's parameters", "",
+               paper={None: "10/10 successful"}),
+    Experiment("heads", "Figs. 8-9: head length", "head", (3, 5, 10, 15, 20, 30, 50),
+               paper={3: "0.34", 10: "0.96", 15: "0.95", 50: "0.32"}),
+    Experiment("population", "Fig. 10: population size", "gep_population_size",
+               (10, 30, 50, 70, 100, 200, 300, 500),
+               paper={10: "fails", 30: "fails", 50: "fails", 70: "meaningful",
+                      100: "good", 200: "no better", 300: "no better", 500: "no better"}),
+    Experiment("phase", "Phase: maximal generations P", "generations", (10, 20, 50, 100, 200),
+               paper={10: "unsuitable", 20: "unsuitable", 50: "best", 100: "best",
+                      200: "best"}),
+    Experiment("madzia", "Madzia: 10 runs", "", task="madzia",
+               paper={None: "succeeded (one run shown)"}),
+)}
+
+# --quick: the same experiments on tiny settings (a smoke test of the whole pipeline)
+QUICK = dict(generations=3, duration=1.0, gep_population_size=10)
+QUICK_VALUES = {"heads": (3, 10), "population": (10, 20), "phase": (2, 3)}
+QUICK_SEEDS = (1, 2)
+
+
+def configs(e: Experiment, quick: bool) -> list[tuple[Any, int, cfg.RunConfig]]:
+    base = cfg.replace(cfg.RunConfig(), task=e.task, **(QUICK if quick else {}))
+    out = []
+    for v in values(e, quick):
+        for s in QUICK_SEEDS if quick else SEEDS:
+            c = cfg.replace(base, seed=s, **({e.axis: v} if e.axis else {}))
+            out.append((v, s, c))
+    return out
+
+
+def run(names: list[str], root: Path, quick: bool, workers: int, dask: str | None) -> None:
+    executor = None
+    if dask:
+        from distributed import Client
+
+        executor = Client(dask).get_executor()
+    for name in names:
+        jobs = configs(EXPERIMENTS[name], quick)
+        start = time.perf_counter()
+
+        def done(i: int, s: dict[str, Any], jobs: list = jobs, name: str = name) -> None:
+            v, seed, _ = jobs[i]
+            print(f"{name} {v if v is not None else ''} seed {seed}: adjusted "
+                  f"{s['final']['adjusted']:.3f} success {s['final']['success']} "
+                  f"({s['wall_s']:.0f} s)", flush=True)
+
+        run_sweep([c for _, _, c in jobs], root, workers=workers, executor=executor,
+                  on_done=done)
+        print(f"{name}: {len(jobs)} runs in {time.perf_counter() - start:.0f} s", flush=True)
+
+
+def collect(e: Experiment, root: Path, quick: bool) -> dict[Any, list[dict[str, Any]]]:
+    """Summaries per swept value (only the runs that are in the cache)."""
+    from emot.run.sweep import cached
+
+    out: dict[Any, list[dict[str, Any]]] = {}
+    for v, _, c in configs(e, quick):
+        s = cached(root, c)
+        if s is not None:
+            out.setdefault(v, []).append(s)
+    return out
+
+
+def row(v: Any, runs: list[dict[str, Any]]) -> dict[str, Any]:
+    adj = np.array([r["final"]["adjusted"] for r in runs])
+    ok = [bool(r["final"]["success"]) for r in runs]
+    dist = np.array([r["final"]["measures"]["distance"] for r in runs])
+    return {"value": v, "runs": len(runs), "adjusted": float(adj.mean()),
+            "adjusted_sd": float(adj.std()), "successes": sum(ok),
+            "distance": float(np.median(dist)), "wall": sum(r["wall_s"] for r in runs)}
+
+
+def values(e: Experiment, quick: bool) -> tuple[Any, ...]:
+    return QUICK_VALUES.get(e.name, e.values) if quick else e.values
+
+
+def table(e: Experiment, data: dict[Any, list[dict[str, Any]]], quick: bool) -> str:
+    label = e.axis.removeprefix("gep_").replace("_", " ") if e.axis else "config"
+    lines = [f"| {label} | runs | best adjusted fitness, mean ± sd | successes | "
+             "median final distance | paper | wall (CPU) |", "|---|---|---|---|---|---|---|"]
+    for v in values(e, quick):
+        if v not in data:
+            lines.append(f"| {v if v is not None else 'paper'} | 0 | not run | | | "
+                         f"{e.paper.get(v, '')} | |")
+            continue
+        r = row(v, data[v])
+        lines.append(f"| {v if v is not None else 'paper'} | {r['runs']} | {r['adjusted']:.3f} ± "
+                     f"{r['adjusted_sd']:.3f} | {r['successes']}/{r['runs']} | "
+                     f"{100 * r['distance']:.1f} % | {e.paper.get(v, '')} | "
+                     f"{r['wall'] / 60:.0f} min |")
+    return "\n".join(lines)
+
+
+def report(names: list[str], root: Path, quick: bool) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    from plots import FIGURES
+
+    figures = root / "figures"
+    figures.mkdir(parents=True, exist_ok=True)
+    for name in names:
+        e = EXPERIMENTS[name]
+        data = collect(e, root, quick)
+        print(f"\n### {e.title}\n\n{table(e, data, quick)}")
+        if data:
+            FIGURES[name](e, data, figures)
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("experiments", nargs="*", help="fig7 heads population phase madzia, or "
+                   "report (redraw from the cache only); default: all")
+    p.add_argument("--quick", action="store_true", help="tiny settings: minutes, not hours")
+    p.add_argument("--workers", type=int, default=0, help="local processes (0: one per core)")
+    p.add_argument("--dask", metavar="ADDRESS", help="send runs to a Dask scheduler")
+    p.add_argument("--root", type=Path, help="cache and figures folder (default: beside "
+                   "this script; with --quick, ./paper-quick)")
+    a = p.parse_args(argv)
+    only_report = "report" in a.experiments
+    names = [n for n in a.experiments if n != "report"] or list(EXPERIMENTS)
+    unknown = [n for n in names if n not in EXPERIMENTS]
+    if unknown:
+        sys.exit(f"unknown experiment {unknown[0]!r}; known: {', '.join(EXPERIMENTS)}, report")
+    root = a.root or (Path("paper-quick") if a.quick else HERE)
+    if not only_report:
+        run(names, root, a.quick, a.workers, a.dask)
+    report(names, root, a.quick)
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(HERE))
+    main()

@@ -1,0 +1,71 @@
+"""The figures of experiments/paper/RESULTS.md, drawn from the sweep's cached summaries."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+Data = dict[Any, list[dict[str, Any]]]
+# the paper's figures, read off its text (§4.1): best fitness per head length
+PAPER_HEADS = {3: 0.34, 10: 0.96, 15: 0.95, 50: 0.32}
+
+
+def _save(fig: plt.Figure, path: Path) -> None:
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def fig7(e: Any, data: Data, out: Path) -> None:
+    """Best and mean adjusted fitness per generation, mean over the runs (with min-max)."""
+    runs = next(iter(data.values()))
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    for name, colour in (("best_adjusted", "C0"), ("mean_adjusted", "C1")):
+        curves = np.array([r["generations"][name] for r in runs])
+        g = np.arange(1, curves.shape[1] + 1)
+        ax.plot(g, curves.mean(axis=0), color=colour, label=name.replace("_", " "))
+        ax.fill_between(g, curves.min(axis=0), curves.max(axis=0), color=colour, alpha=0.15)
+    wins = sum(bool(r["final"]["success"]) for r in runs)
+    ax.set(xlabel="generation", ylabel="adjusted fitness (1 best)", ylim=(0, 1),
+           title=f"{e.task}: {len(runs)} runs, {wins} successful")
+    ax.legend(loc="lower right")
+    _save(fig, out / f"{e.name}.png")
+
+
+def _sweep(e: Any, data: Data, out: Path, xlabel: str, log_x: bool = False) -> None:
+    xs = sorted(data)
+    adj = [np.array([r["final"]["adjusted"] for r in data[x]]) for x in xs]
+    rate = [100 * np.mean([bool(r["final"]["success"]) for r in data[x]]) for x in xs]
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.4))
+    a1.errorbar(xs, [a.mean() for a in adj], yerr=[a.std() for a in adj], marker="o",
+                capsize=3, label="emot (mean ± sd)")
+    if e.name == "heads":
+        a1.plot(list(PAPER_HEADS), list(PAPER_HEADS.values()), "s", color="C3",
+                label="paper (Fig. 8)")
+    a1.set(xlabel=xlabel, ylabel="best adjusted fitness", ylim=(0, 1))
+    a1.legend(loc="lower right")
+    a2.bar([str(x) for x in xs], rate, color="C2")
+    a2.set(xlabel=xlabel, ylabel="successful runs (%)", ylim=(0, 100))
+    for a in (a1,) if log_x else ():
+        a.set_xscale("log")
+    _save(fig, out / f"{e.name}.png")
+
+
+def heads(e: Any, data: Data, out: Path) -> None:
+    _sweep(e, data, out, "head length")
+
+
+def population(e: Any, data: Data, out: Path) -> None:
+    _sweep(e, data, out, "population size", log_x=True)
+
+
+def phase(e: Any, data: Data, out: Path) -> None:
+    _sweep(e, data, out, "maximal generations P", log_x=True)
+
+
+FIGURES: dict[str, Callable[[Any, Data, Path], None]] = {
+    "fig7": fig7, "heads": heads, "population": population, "phase": phase, "madzia": fig7}

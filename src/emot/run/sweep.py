@@ -1,0 +1,136 @@
+"""Many independent runs at once, cached per (config, seed): parameter sweeps and repeats.
+
+Each run is keyed by a hash of its resolved config (seed included; the thread count and the
+phenotype cache are left out, since neither changes a result). A finished run leaves
+`results/KEY.json`, a small summary (per-generation fitness, final measures, success, wall
+time); an unfinished one leaves its run folder `runs/KEY/` with a checkpoint, so a sweep that
+was interrupted continues each run where it stopped. Runs go to worker processes on this
+machine, or to any `concurrent.futures.Executor` (with Dask, `Client(address).get_executor()`),
+whose workers need emot installed and the same task references.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+import emot.tasks as tasks_package
+from emot.errors import EmotError
+from emot.run import config as cfg
+from emot.run import runner
+from emot.sim.model import load
+from emot.tasks.loader import PACKAGED, load_task
+
+SUMMARY_FORMAT = "emot-sweep-run/1"
+Done = Callable[[int, dict[str, Any]], None]
+
+
+def key(config: cfg.RunConfig) -> str:
+    """Identity of a run's result: its config but how it is computed (threads, cache), the
+    character's model text and the task's code, so editing either runs it again."""
+    same = cfg.replace(config, threads=0, cache=True)
+    task = load_task(config.task)
+    h = hashlib.sha256(cfg.dumps(same).encode())
+    h.update(load(config.character or task.character, task.senses).xml.encode())
+    for source in _task_sources(config.task):
+        h.update(source.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _task_sources(ref: str) -> list[Path]:
+    here = Path(tasks_package.__file__).parent
+    own = here / f"{ref}.py" if ref in PACKAGED else Path(ref)
+    return [own, here / "terms.py", here / "base.py"]
+
+
+def run_one(config: cfg.RunConfig, root: str) -> dict[str, Any]:
+    """Run (or continue) one run in `root/runs/KEY` and return its summary."""
+    folder = Path(root) / "runs" / key(config)
+    result = None
+    if (folder / "best.json").exists():
+        result = runner.load_run(folder)
+    elif (folder / "checkpoint").exists():
+        try:
+            result = runner.resume(folder)
+        except EmotError:  # a checkpoint cut short by a kill before it was ever complete
+            shutil.rmtree(folder)
+    if result is None:
+        if folder.exists():
+            shutil.rmtree(folder)
+        result = runner.evolve(config, folder)
+    return summarize(config, result)
+
+
+def summarize(config: cfg.RunConfig, result: runner.RunResult) -> dict[str, Any]:
+    log = result.log
+    return {
+        "format": SUMMARY_FORMAT,
+        "key": key(config),
+        "config": cfg.to_dict(cfg.replace(config, threads=0, cache=True)),
+        "final": result.best["fitness"],
+        "generations": {name: [line[name] for line in log]
+                        for name in ("best", "best_adjusted", "mean_adjusted", "best_success")},
+        "simulated": sum(line["simulated"] for line in log),
+        "cache_hits": sum(line["cache_hits"] for line in log),
+        "wall_s": sum(line["wall_s"] for line in log),
+    }
+
+
+def cached(root: Path, config: cfg.RunConfig) -> dict[str, Any] | None:
+    path = root / "results" / f"{key(config)}.json"
+    if not path.exists():
+        return None
+    summary = json.loads(path.read_text())
+    return summary if summary.get("format") == SUMMARY_FORMAT else None
+
+
+def _store(root: Path, summary: dict[str, Any]) -> None:
+    folder = root / "results"
+    folder.mkdir(parents=True, exist_ok=True)
+    tmp = folder / f"{summary['key']}.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=1) + "\n")
+    tmp.replace(folder / f"{summary['key']}.json")
+
+
+def run_sweep(configs: Sequence[cfg.RunConfig], root: str | Path, *, workers: int = 0,
+              executor: Executor | None = None, threads: int = 0,
+              on_done: Done | None = None) -> list[dict[str, Any]]:
+    """Summaries of every run in `configs` (same order), running only those not cached.
+
+    Locally, `workers` processes (0: one per core) each simulate on `threads` threads (0: the
+    cores shared among them). With `executor`, runs go to its workers instead.
+    """
+    root = Path(root).resolve()
+    out: list[dict[str, Any] | None] = [cached(root, c) for c in configs]
+    todo = [i for i, s in enumerate(out) if s is None]
+    for i, s in enumerate(out):
+        if s is not None and on_done:
+            on_done(i, s)
+    if not todo:
+        return out  # type: ignore[return-value]
+    cores = os.cpu_count() or 1
+    own = executor is None
+    if own:
+        workers = min(workers or cores, len(todo))
+        threads = threads or max(1, cores // workers)
+        executor = ProcessPoolExecutor(workers, mp_context=get_context("spawn"))
+    try:
+        futures = {executor.submit(run_one, cfg.replace(configs[i], threads=threads),
+                                   str(root)): i for i in todo}
+        for future in as_completed(futures):
+            i = futures[future]
+            out[i] = future.result()
+            _store(root, out[i])
+            if on_done:
+                on_done(i, out[i])
+    finally:
+        if own:
+            executor.shutdown(cancel_futures=True)
+    return out  # type: ignore[return-value]

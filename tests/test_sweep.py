@@ -1,0 +1,77 @@
+"""Sweeps: cached per (config, seed), interrupted runs continue, the paper's driver end to end."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from emot.run import config as cfg
+from emot.run import runner
+from emot.run.sweep import key, run_sweep
+
+ROOT = Path(__file__).resolve().parents[1]
+TINY = cfg.replace(cfg.RunConfig(), generations=3, duration=0.5, gep_population_size=8)
+
+
+def test_key_is_the_result_not_how_it_is_computed() -> None:
+    assert key(TINY) == key(cfg.replace(TINY, threads=3, cache=False))
+    assert key(TINY) != key(cfg.replace(TINY, seed=2))
+    assert key(TINY) != key(cfg.replace(TINY, gep_mutation=0.02))
+
+
+def _same_result(a: dict, b: dict) -> None:
+    assert a["key"] == b["key"]
+    assert a["final"] == b["final"]
+    assert a["generations"] == b["generations"]
+
+
+def test_cached_runs_are_not_run_again(tmp_path: Path) -> None:
+    configs = [cfg.replace(TINY, seed=s) for s in (1, 2)]
+    first = run_sweep(configs, tmp_path, workers=2)
+    assert [s["config"]["seed"] for s in first] == [1, 2]
+    assert first[0]["final"] != first[1]["final"]
+    shutil.rmtree(tmp_path / "runs")  # only the summaries are needed from now on
+    seen = []
+    again = run_sweep(configs, tmp_path, on_done=lambda i, s: seen.append(i))
+    assert sorted(seen) == [0, 1]
+    assert not (tmp_path / "runs").exists()
+    for a, b in zip(first, again, strict=True):
+        _same_result(a, b)
+
+
+def test_an_interrupted_run_continues_where_it_stopped(tmp_path: Path) -> None:
+    config = cfg.replace(TINY, generations=4)
+    (reference,) = run_sweep([config], tmp_path / "a", workers=1)
+
+    def stop(line: dict) -> None:
+        if line["generation"] == 2:
+            raise KeyboardInterrupt
+
+    folder = tmp_path / "b" / "runs" / key(config)
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(config, folder, hooks=(stop,))
+    assert not (folder / "best.json").exists()
+    (continued,) = run_sweep([config], tmp_path / "b", workers=1)
+    _same_result(reference, continued)
+
+
+def test_paper_experiments_quick_mode(tmp_path: Path) -> None:
+    """Every experiment of experiments/paper on tiny settings: runs, tables, figures."""
+    script = ROOT / "experiments" / "paper" / "paper.py"
+    out = subprocess.run([sys.executable, str(script), "--quick", "--root", str(tmp_path)],
+                         capture_output=True, text=True, timeout=600, check=True).stdout
+    for title in ("Fig. 7", "Figs. 8-9", "Fig. 10", "Phase", "Madzia"):
+        assert f"### {title}" in out
+    assert "not run" not in out
+    for name in ("fig7", "heads", "population", "phase", "madzia"):
+        png = (tmp_path / "figures" / f"{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000
+    # 2 seeds x 5 distinct configurations: fig7's is also head 10, population 10 and P = 3
+    assert len(list((tmp_path / "results").glob("*.json"))) == 10
+    rerun = subprocess.run([sys.executable, str(script), "--quick", "--root", str(tmp_path),
+                            "report"], capture_output=True, text=True, timeout=120, check=True)
+    assert rerun.stdout.strip() == out[out.index("\n###"):].strip()
