@@ -75,3 +75,18 @@ def test_paper_experiments_quick_mode(tmp_path: Path) -> None:
     rerun = subprocess.run([sys.executable, str(script), "--quick", "--root", str(tmp_path),
                             "report"], capture_output=True, text=True, timeout=120, check=True)
     assert rerun.stdout.strip() == out[out.index("\n###"):].strip()
+
+
+def test_runs_on_dask_workers_give_the_local_results(tmp_path: Path) -> None:
+    import distributed
+
+    configs = [cfg.replace(TINY, seed=s, head=4) for s in (3, 4)]
+    local = run_sweep(configs, tmp_path / "local", workers=1)
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                                  dashboard_address=None) as cluster, \
+            distributed.Client(cluster) as client:
+        remote = run_sweep(configs, tmp_path / "dask", executor=client.get_executor(),
+                           threads=1)
+    for a, b in zip(local, remote, strict=True):
+        _same_result(a, b)
+    assert len(list((tmp_path / "dask" / "results").glob("*.json"))) == 2
