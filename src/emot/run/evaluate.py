@@ -13,11 +13,11 @@ from typing import Any
 
 import numpy as np
 
-from emot.gep.evaluate import evaluate_each
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.karva import Programs, compile_population, expressed_key
+from emot.run import native
 from emot.sim.model import Character
-from emot.sim.rollout import Recording, Trace, rollout
+from emot.sim.rollout import Recording, Trace
 from emot.tasks.base import Context, Task, TaskTrace, check_fitness, check_measures
 
 
@@ -29,6 +29,7 @@ class Simulation:
     frame_every: int
     control_interval: int = 1
     threads: int = 0
+    native: bool = True  # controllers inside MuJoCo's threads (same result, faster)
 
 
 @dataclass
@@ -48,23 +49,28 @@ def take_programs(programs: Programs, index: np.ndarray) -> Programs:
 
 def simulate(character: Character, task: Task, programs: Programs, sim: Simulation,
              fields: tuple[str, ...] | None = None) -> Trace:
-    """Every individual of `programs` in every scenario of the task (individual-major)."""
+    """Every individual of `programs` in every scenario of the task (individual-major).
+
+    The controllers run inside MuJoCo's threads (emot.run.native) when the recording allows;
+    `sim.native=False` (or other recorded fields) takes the Python loop: the same Trace."""
     n_scen = len(task.scenarios)
     batch_programs = take_programs(programs, np.repeat(np.arange(programs.shape[0]), n_scen))
+    sites = {}
+    for name in {n for s in task.scenarios for n in s.site_pos}:
+        base = np.array(character.model.site(name).pos)
+        pos = np.array([s.site_pos.get(name, base) for s in task.scenarios], np.float64)
+        sites[name] = np.tile(pos, (programs.shape[0], 1))  # one row per simulation
 
-    def policy(inputs: np.ndarray, out: np.ndarray) -> None:
-        evaluate_each(batch_programs, inputs, out)
+    def setup(batch, rows: np.ndarray) -> None:
+        for name, pos in sites.items():
+            batch.site(name).pos = pos[rows]
 
-    def setup(batch) -> None:
-        for name in {n for s in task.scenarios for n in s.site_pos}:
-            base = np.array(character.model.site(name).pos)
-            pos = np.array([s.site_pos.get(name, base) for s in task.scenarios], np.float64)
-            batch.site(name).pos = np.tile(pos, (programs.shape[0], 1))
-
-    needs_setup = any(s.site_pos for s in task.scenarios)
     recording = Recording(tuple(fields or task.record), sim.frame_every)
-    return rollout(character, policy, batch_programs.shape[0], sim.n_steps, recording,
-                   sim.control_interval, sim.threads or None, setup if needs_setup else None)
+    args = (character, batch_programs, sim.n_steps, recording, sim.control_interval,
+            sim.threads or None, setup if sites else None)
+    if sim.native:
+        return native.rollout_programs(*args)
+    return native.rollout_python(*args)
 
 
 def measure_programs(character: Character, task: Task, programs: Programs, sim: Simulation,

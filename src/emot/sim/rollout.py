@@ -79,7 +79,7 @@ def rollout(character: Character, policy: Policy, n_sim: int, n_steps: int,
             ) -> Trace:
     """Simulate `n_sim` closed loops for `n_steps` physics steps."""
     model = character.model
-    with _mujoco_warnings_as_data():
+    with mujoco_warnings_as_data():
         batch = Batch(model, n_sim, nthread=nthread or default_threads(), persistent=True)
         batch.reset()
         if setup is not None:
@@ -97,7 +97,7 @@ def rollout(character: Character, policy: Policy, n_sim: int, n_steps: int,
 
 
 @contextlib.contextmanager
-def _mujoco_warnings_as_data():
+def mujoco_warnings_as_data():
     """MuJoCo prints each warning (e.g. "Nan, Inf or huge value in QACC") to stderr; during a
     rollout they are data instead (the per-simulation counters flag the individual), so its
     handler is replaced by one that keeps quiet, and restored afterwards."""
