@@ -10,6 +10,9 @@ nothing else, is the floor of any closed loop stepped from Python (a thread-pool
 physics step instead of one per rollout). Runs alternate, 3 of each; the figures are ratios
 of the medians.
 
+The native closed loop (controllers inside MuJoCo's threads, `emot.run.native`: what runs
+use) is timed beside them and must record the same sensordata as the Python loop.
+
 Run: .venv/bin/python benchmarks/rollout_overhead.py [--population 100] [--steps 2000]
 """
 
@@ -27,6 +30,7 @@ from mujoco.batch import Batch
 from emot.gep.evaluate import evaluate_each
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
+from emot.run import native
 from emot.sim import model as sim_model
 from emot.sim.rollout import Recording, default_threads, rollout
 
@@ -38,6 +42,15 @@ def closed_loop(character, programs, n, steps, threads):
     start = time.perf_counter()
     trace = rollout(character, policy, n, steps, Recording(("sensordata", "ctrl")),
                     nthread=threads)
+    return time.perf_counter() - start, trace
+
+
+def native_loop(character, programs, n, steps, threads):
+    """The same closed loop with the controllers inside MuJoCo's threads (emot.run.native),
+    what every run uses."""
+    start = time.perf_counter()
+    trace = native.rollout_programs(character, programs, steps, Recording(("sensordata",)),
+                                    nthread=threads)
     return time.perf_counter() - start, trace
 
 
@@ -68,16 +81,21 @@ def measure(name: str, n: int, steps: int, threads: int, repeats: int) -> dict:
     spec = GenomeSpec(("add", "sub", "mul", "div", "ifneg"), character.terminals, head=10,
                       n_genes=character.model.nu, n_constants=10)
     programs = compile_population(spec, random_population(np.random.default_rng(1), spec, n))
-    closed_loop(character, programs, n, 10, threads)  # compile the kernel
-    closed, opened, bare = [], [], []
+    closed_loop(character, programs, n, 10, threads)  # compile the kernels
+    native_loop(character, programs, n, 10, threads)
+    closed, opened, bare, inside = [], [], [], []
     for _ in range(repeats):
         seconds, trace = closed_loop(character, programs, n, steps, threads)
         closed.append(seconds)
+        seconds, fast = native_loop(character, programs, n, steps, threads)
+        inside.append(seconds)
+        assert np.array_equal(fast["sensordata"], trace["sensordata"])  # the same motions
         controls = np.ascontiguousarray(trace["ctrl"][:, 1:])  # ctrl applied before each step
         opened.append(open_loop(character, controls, n, steps, threads))
         bare.append(bare_step_loop(character, controls, n, steps, threads))
-    c, o, b = (statistics.median(x) for x in (closed, opened, bare))
+    c, o, b, i = (statistics.median(x) for x in (closed, opened, bare, inside))
     return {"model": name, "closed_s": c, "open_s": o, "ratio": c / o, "bare_ratio": b / o,
+            "native_s": i, "native_ratio": i / o,
             "us_per_sim_step": 1e6 * c / (n * steps), "flagged": int((trace.status != 0).sum())}
 
 
@@ -92,9 +110,10 @@ def main() -> None:
           f"MuJoCo {mujoco.__version__}")
     for name in ("jumper", "madzia"):
         r = measure(name, args.population, args.steps, args.threads, args.repeats)
-        print(f"{r['model']:7s} closed loop {r['closed_s']:.2f} s, open loop {r['open_s']:.2f} s,"
-              f" ratio {r['ratio']:.3f} ({r['us_per_sim_step']:.1f} us per simulation-step, "
-              f"{r['flagged']} flagged); bare step loop / open loop {r['bare_ratio']:.3f}")
+        print(f"{r['model']:7s} open loop {r['open_s']:.2f} s; native closed loop "
+              f"{r['native_s']:.2f} s, ratio {r['native_ratio']:.3f}; Python closed loop "
+              f"{r['closed_s']:.2f} s, ratio {r['ratio']:.3f} ({r['flagged']} flagged); "
+              f"bare Batch.step loop / open loop {r['bare_ratio']:.3f}")
 
 
 if __name__ == "__main__":
