@@ -43,12 +43,16 @@ def naive_physics(population: int, generations: int, steps: int, threads: int) -
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--function-probability", type=float, default=None,
+                        help="share of functions in random heads (default: emot's)")
     args = parser.parse_args()
     threads = default_threads()
     print(f"machine: {platform.machine()}, {threads} cores, MuJoCo {mujoco.__version__}")
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
-        result = runner.evolve(cfg.RunConfig(seed=args.seed), Path(tmp) / "run")
+        config = cfg.replace(cfg.RunConfig(), seed=args.seed,
+                             function_probability=args.function_probability)
+        result = runner.evolve(config, Path(tmp) / "run")
         run_s = time.perf_counter() - start
     simulated = sum(x["simulated"] for x in result.log)
     naive_s = naive_physics(100, 50, 2000, threads)
