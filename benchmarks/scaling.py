@@ -1,8 +1,8 @@
 """Scaling of the closed-loop evaluation: time vs population size and vs simulated duration.
 
-Random GEP controllers (the paper's functions, head 10) on the Jumper through emot's rollout,
-all cores. Each row prints seconds and microseconds per simulation-step; linear scaling means
-that figure stays flat.
+Random GEP controllers (the paper's functions, head 10) on the Jumper through the native
+closed loop (emot.run.native, what runs use), all cores. Each row prints seconds and
+microseconds per simulation-step; linear scaling means that figure stays flat.
 
 Run: .venv/bin/python benchmarks/scaling.py [--populations 10,100,500,2000] [--durations 2,5,10,20]
 """
@@ -16,19 +16,18 @@ import time
 import mujoco
 import numpy as np
 
-from emot.gep.evaluate import evaluate_each
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
+from emot.run import native
 from emot.sim import model as sim_model
-from emot.sim.rollout import Recording, default_threads, rollout
+from emot.sim.rollout import Recording, default_threads
 
 
 def timed(character, spec, population: int, steps: int) -> float:
     programs = compile_population(spec, random_population(np.random.default_rng(population),
                                                           spec, population))
     start = time.perf_counter()
-    rollout(character, lambda x, out: evaluate_each(programs, x, out), population, steps,
-            Recording(("sensordata",)))
+    native.rollout_programs(character, programs, steps, Recording(("sensordata",)))
     return time.perf_counter() - start
 
 
