@@ -90,3 +90,12 @@ def test_runs_on_dask_workers_give_the_local_results(tmp_path: Path) -> None:
     for a, b in zip(local, remote, strict=True):
         _same_result(a, b)
     assert len(list((tmp_path / "dask" / "results").glob("*.json"))) == 2
+
+
+def test_a_run_asked_for_twice_runs_once(tmp_path: Path) -> None:
+    seen = []
+    out = run_sweep([TINY, cfg.replace(TINY, threads=2), cfg.replace(TINY, seed=9)], tmp_path,
+                    workers=2, on_done=lambda i, s: seen.append(i))
+    assert sorted(seen) == [0, 1, 2]
+    assert out[0] is out[1] and out[0]["key"] != out[2]["key"]
+    assert len(list((tmp_path / "runs").iterdir())) == 2

@@ -77,19 +77,31 @@ def configs(e: Experiment, quick: bool) -> list[tuple[Any, int, cfg.RunConfig]]:
     return out
 
 
-def run(names: list[str], root: Path, quick: bool, workers: int, dask: str | None) -> None:
+def cost(c: cfg.RunConfig) -> float:
+    """Rough physics cost of a run (Madzia's steps cost about twice the Jumper's)."""
+    return c.gep.population_size * c.generations * (2.0 if c.task == "madzia" else 1.0)
+
+
+def run(names: list[str], root: Path, quick: bool, workers: int, dask: str | None,
+        cheap_first: bool = False) -> None:
     executor = None
     if dask:
         from distributed import Client
 
         executor = Client(dask).get_executor()
-    for name in names:
-        jobs = configs(EXPERIMENTS[name], quick)
+    batches = [(name, configs(EXPERIMENTS[name], quick)) for name in names]
+    if cheap_first:  # one sweep of every run, cheapest first: the most points per hour
+        jobs = sorted(((name, *j) for name, js in batches for j in js),
+                      key=lambda j: cost(j[3]))
+        batches = [(" / ".join(names), [j[1:] for j in jobs])]
+        labels = [j[0] for j in jobs]
+    for name, jobs in batches:
         start = time.perf_counter()
 
         def done(i: int, s: dict[str, Any], jobs: list = jobs, name: str = name) -> None:
             v, seed, _ = jobs[i]
-            print(f"{name} {v if v is not None else ''} seed {seed}: adjusted "
+            label = labels[i] if cheap_first else name
+            print(f"{label} {v if v is not None else ''} seed {seed}: adjusted "
                   f"{s['final']['adjusted']:.3f} success {s['final']['success']} "
                   f"({s['wall_s']:.0f} s)", flush=True)
 
@@ -163,6 +175,8 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--quick", action="store_true", help="tiny settings: minutes, not hours")
     p.add_argument("--workers", type=int, default=0, help="local processes (0: one per core)")
     p.add_argument("--dask", metavar="ADDRESS", help="send runs to a Dask scheduler")
+    p.add_argument("--cheap-first", action="store_true", help="run every experiment's runs "
+                   "in one sweep, cheapest first (the most points in a limited time)")
     p.add_argument("--root", type=Path, help="cache and figures folder (default: beside "
                    "this script; with --quick, ./paper-quick)")
     a = p.parse_args(argv)
@@ -173,7 +187,7 @@ def main(argv: list[str] | None = None) -> None:
         sys.exit(f"unknown experiment {unknown[0]!r}; known: {', '.join(EXPERIMENTS)}, report")
     root = a.root or (Path("paper-quick") if a.quick else HERE)
     if not only_report:
-        run(names, root, a.quick, a.workers, a.dask)
+        run(names, root, a.quick, a.workers, a.dask, a.cheap_first)
     report(names, root, a.quick)
 
 

@@ -109,10 +109,14 @@ def run_sweep(configs: Sequence[cfg.RunConfig], root: str | Path, *, workers: in
     """
     root = Path(root).resolve()
     out: list[dict[str, Any] | None] = [cached(root, c) for c in configs]
-    todo = [i for i, s in enumerate(out) if s is None]
+    keys = [key(c) for c in configs]
+    same: dict[str, list[int]] = {}  # a run asked for twice is run once
     for i, s in enumerate(out):
-        if s is not None and on_done:
+        if s is None:
+            same.setdefault(keys[i], []).append(i)
+        elif on_done:
             on_done(i, s)
+    todo = [rows[0] for rows in same.values()]
     if not todo:
         return out  # type: ignore[return-value]
     cores = os.cpu_count() or 1
@@ -125,11 +129,12 @@ def run_sweep(configs: Sequence[cfg.RunConfig], root: str | Path, *, workers: in
         futures = {executor.submit(run_one, cfg.replace(configs[i], threads=threads),
                                    str(root)): i for i in todo}
         for future in as_completed(futures):
-            i = futures[future]
-            out[i] = future.result()
-            _store(root, out[i])
-            if on_done:
-                on_done(i, out[i])
+            summary = future.result()
+            _store(root, summary)
+            for i in same[keys[futures[future]]]:
+                out[i] = summary
+                if on_done:
+                    on_done(i, summary)
     finally:
         if own:
             executor.shutdown(cancel_futures=True)
