@@ -158,6 +158,9 @@ def report(names: list[str], root: Path, quick: bool) -> None:
     matplotlib.use("Agg")
     from plots import FIGURES
 
+    from emot.run.sweep import refresh
+
+    refresh(root)
     figures = root / "figures"
     figures.mkdir(parents=True, exist_ok=True)
     for name in names:

@@ -21,18 +21,30 @@ def _save(fig: plt.Figure, path: Path) -> None:
 
 
 def fig7(e: Any, data: Data, out: Path) -> None:
-    """Best and mean adjusted fitness per generation, mean over the runs (with min-max)."""
+    """Left: best and mean adjusted fitness per generation, mean over the runs (min-max
+    band). Right: the best individual's final distance (median, quartiles) and the share of
+    runs whose best is a success, per generation."""
     runs = next(iter(data.values()))
-    fig, ax = plt.subplots(figsize=(6, 3.6))
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 3.6))
     for name, colour in (("best_adjusted", "C0"), ("mean_adjusted", "C1")):
         curves = np.array([r["generations"][name] for r in runs])
         g = np.arange(1, curves.shape[1] + 1)
-        ax.plot(g, curves.mean(axis=0), color=colour, label=name.replace("_", " "))
-        ax.fill_between(g, curves.min(axis=0), curves.max(axis=0), color=colour, alpha=0.15)
+        a1.plot(g, curves.mean(axis=0), color=colour, label=name.replace("_", " "))
+        a1.fill_between(g, curves.min(axis=0), curves.max(axis=0), color=colour, alpha=0.15)
     wins = sum(bool(r["final"]["success"]) for r in runs)
-    ax.set(xlabel="generation", ylabel="adjusted fitness (1 best)", ylim=(0, 1),
+    a1.set(xlabel="generation", ylabel="adjusted fitness (1 best)", ylim=(0, 1),
            title=f"{e.task}: {len(runs)} runs, {wins} successful")
-    ax.legend(loc="lower right")
+    a1.legend(loc="lower right")
+    if all("best_measures" in r for r in runs):
+        dist = np.array([r["best_measures"]["distance"] for r in runs])
+        g = np.arange(1, dist.shape[1] + 1)
+        q1, med, q3 = np.percentile(dist, [25, 50, 75], axis=0)
+        a2.plot(g, med, color="C2", label="best's final distance (median)")
+        a2.fill_between(g, q1, q3, color="C2", alpha=0.2)
+        ok = np.array([[bool(x) for x in r["generations"]["best_success"]] for r in runs])
+        a2.plot(g, ok.mean(axis=0), color="C3", label="share of runs whose best succeeds")
+        a2.set(xlabel="generation", ylabel="normalized distance / share", ylim=(0, 1.05))
+        a2.legend(loc="upper right")
     _save(fig, out / f"{e.name}.png")
 
 

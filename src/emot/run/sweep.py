@@ -77,10 +77,28 @@ def summarize(config: cfg.RunConfig, result: runner.RunResult) -> dict[str, Any]
         "final": result.best["fitness"],
         "generations": {name: [line[name] for line in log]
                         for name in ("best", "best_adjusted", "mean_adjusted", "best_success")},
+        "best_measures": {name: [line["best_measures"][name] for line in log]
+                          for name in log[0]["best_measures"]},
         "simulated": sum(line["simulated"] for line in log),
         "cache_hits": sum(line["cache_hits"] for line in log),
         "wall_s": sum(line["wall_s"] for line in log),
     }
+
+
+def refresh(root: str | Path) -> int:
+    """Rewrite the summaries of finished runs whose run folders are here (after the summary
+    format gained fields); returns how many were rewritten."""
+    root = Path(root)
+    count = 0
+    for path in sorted((root / "results").glob("*.json")):
+        folder = root / "runs" / path.stem
+        if (folder / "best.json").exists() and (folder / "config.toml").exists():
+            config = cfg.load(folder / "config.toml")
+            summary = summarize(config, runner.load_run(folder))
+            if summary["key"] == path.stem and summary != json.loads(path.read_text()):
+                _store(root, summary)
+                count += 1
+    return count
 
 
 def cached(root: Path, config: cfg.RunConfig) -> dict[str, Any] | None:
