@@ -99,3 +99,15 @@ def test_a_run_asked_for_twice_runs_once(tmp_path: Path) -> None:
     assert sorted(seen) == [0, 1, 2]
     assert out[0] is out[1] and out[0]["key"] != out[2]["key"]
     assert len(list((tmp_path / "runs").iterdir())) == 2
+
+
+def test_ferreira_experiments_quick_mode() -> None:
+    script = ROOT / "experiments" / "paper" / "ferreira.py"
+    out = subprocess.run([sys.executable, str(script), "--quick"], capture_output=True,
+                         text=True, timeout=300, check=True).stdout
+    rows = [line.split("|") for line in out.splitlines() if line.startswith("| S")]
+    assert [r[1].strip() for r in rows] == ["SR", "SI", "SI*"]
+    for r in rows:
+        assert r[2].strip() == "10"
+        assert 0.0 <= float(r[3].split()[0]) <= 1.0
+    assert float(rows[0][3].split()[0]) >= 0.8  # SR: Ferreira's 1.00, easily reached
