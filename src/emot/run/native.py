@@ -15,10 +15,10 @@ reads after `Batch.step(stage=VEL)`. A simulation that fails (a non-finite outpu
 warning) is stopped by MuJoCo and then simulated again by the Python loop, so its flags and
 frames are the Python loop's too; failures are rare, so this costs nothing in practice.
 
-The callback finds its simulation through the simulation's `userdata` (a model compiled with
-three userdata slots: context address, simulation index, a marker). It reads MjData fields at
-offsets found once per process by probing a real MjData; a model that already uses userdata,
-or a recording of other fields, goes through the Python loop.
+The callback finds the running rollout's context through a slot at a fixed address, and its
+simulation by the address of its mjData (a probe `forward` with `time` set to each
+simulation's index fills the table). It reads MjData fields at byte offsets found by probing a
+real MjData of the model. A recording of other fields goes through the Python loop.
 """
 
 from __future__ import annotations
@@ -64,40 +64,22 @@ CONTEXT_LENGTH = REC0 + 3 * len(RECORDABLE)
 RUNNING, PROBING, IDLE = 0, 1, 2  # ctx[MODE]
 
 
-@intrinsic
-def _f64(typingctx, address):
-    sig = types.CPointer(types.float64)(types.int64)
+def _pointer_cast(numba_type: types.Type):
+    """An intrinsic turning an integer address into a typed pointer (for numba.carray)."""
+    @intrinsic
+    def cast(typingctx, address):
+        sig = types.CPointer(numba_type)(types.int64)
 
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
-
-
-@intrinsic
-def _i64(typingctx, address):
-    sig = types.CPointer(types.int64)(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
+        def codegen(context, builder, signature, args):
+            return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
+        return sig, codegen
+    return cast
 
 
-@intrinsic
-def _i32(typingctx, address):
-    sig = types.CPointer(types.int32)(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
-
-
-@intrinsic
-def _i8(typingctx, address):
-    sig = types.CPointer(types.int8)(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(signature.return_type))
-    return sig, codegen
+_f64 = _pointer_cast(types.float64)
+_i64 = _pointer_cast(types.int64)
+_i32 = _pointer_cast(types.int32)
+_i8 = _pointer_cast(types.int8)
 
 
 @intrinsic
