@@ -138,7 +138,7 @@ def values(e: Experiment, quick: bool) -> tuple[Any, ...]:
 def table(e: Experiment, data: dict[Any, list[dict[str, Any]]], quick: bool) -> str:
     label = e.axis.removeprefix("gep_").replace("_", " ") if e.axis else "config"
     lines = [f"| {label} | runs | best adjusted fitness, mean ± sd | successes | "
-             "median final distance | paper | wall (CPU) |", "|---|---|---|---|---|---|---|"]
+             "median final distance | paper | run time, summed |", "|---|---|---|---|---|---|---|"]
     for v in values(e, quick):
         if v not in data:
             lines.append(f"| {v if v is not None else 'paper'} | 0 | not run | | | "
