@@ -117,6 +117,18 @@ def _store(root: Path, summary: dict[str, Any]) -> None:
     tmp.replace(folder / f"{summary['key']}.json")
 
 
+def _die_with_parent() -> None:
+    """A worker ends when the sweep's process does (killed, not only interrupted): Linux's
+    parent-death signal; elsewhere nothing (a worker then finishes its run first)."""
+    import ctypes
+    import signal
+    import sys
+
+    if sys.platform.startswith("linux"):
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(1, int(signal.SIGTERM))  # PR_SET_PDEATHSIG
+
+
 def run_sweep(configs: Sequence[cfg.RunConfig], root: str | Path, *, workers: int = 0,
               executor: Executor | None = None, threads: int = 0,
               on_done: Done | None = None) -> list[dict[str, Any]]:
@@ -142,7 +154,8 @@ def run_sweep(configs: Sequence[cfg.RunConfig], root: str | Path, *, workers: in
     if own:
         workers = min(workers or cores, len(todo))
         threads = threads or max(1, cores // workers)
-        executor = ProcessPoolExecutor(workers, mp_context=get_context("spawn"))
+        executor = ProcessPoolExecutor(workers, mp_context=get_context("spawn"),
+                                       initializer=_die_with_parent)
     try:
         futures = {executor.submit(run_one, cfg.replace(configs[i], threads=threads),
                                    str(root)): i for i in todo}
