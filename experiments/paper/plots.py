@@ -60,7 +60,11 @@ def _sweep(e: Any, data: Data, out: Path, xlabel: str, log_x: bool = False) -> N
                 label="paper (Fig. 8)")
     a1.set(xlabel=xlabel, ylabel="best adjusted fitness", ylim=(0, 1))
     a1.legend(loc="lower right")
-    a2.bar([str(x) for x in xs], rate, color="C2")
+    bars = a2.bar([str(x) for x in xs], rate, color="C2")
+    for bar, x in zip(bars, xs, strict=True):  # the counts: rows may hold fewer runs
+        wins = sum(bool(r["final"]["success"]) for r in data[x])
+        a2.annotate(f"{wins}/{len(data[x])}", (bar.get_x() + bar.get_width() / 2,
+                                               bar.get_height()), ha="center", va="bottom")
     a2.set(xlabel=xlabel, ylabel="successful runs (%)", ylim=(0, 100))
     for a in (a1,) if log_x else ():
         a.set_xscale("log")
