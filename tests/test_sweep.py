@@ -67,6 +67,8 @@ def test_paper_experiments_quick_mode(tmp_path: Path) -> None:
     for title in ("Fig. 7", "Figs. 8-9", "Fig. 10", "Phase", "Madzia"):
         assert f"### {title}" in out
     assert "not run" not in out
+    assert "Test: one success rate along the row (3, 10): permutation test p = " in out
+    assert "against the paper's 10/10: Fisher's exact p = " in out
     for name in ("fig7", "heads", "population", "phase", "madzia"):
         png = (tmp_path / "figures" / f"{name}.png").read_bytes()
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000

@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from significance import equal_rates_p, fisher_exact, wilson  # beside this script
 
 from emot.run import config as cfg
 from emot.run.sweep import run_sweep
@@ -43,11 +44,12 @@ class Experiment:
     values: tuple[Any, ...] = (None,)
     task: str = "jumper"
     paper: dict[Any, str] = field(default_factory=dict)  # the paper's figure per value
+    paper_successes: int | None = None  # of 10 runs, where the paper counts them
 
 
 EXPERIMENTS = {e.name: e for e in (
     Experiment("fig7", "Fig. 7: Jumper, 10 runs with the paper's parameters", "",
-               paper={None: "10/10 successful"}),
+               paper={None: "10/10 successful"}, paper_successes=10),
     Experiment("heads", "Figs. 8-9: head length", "head", (3, 5, 10, 15, 20, 30, 50),
                paper={3: "0.34", 10: "0.96", 15: "0.95", 50: "0.32"}),
     Experiment("population", "Fig. 10: population size", "gep_population_size",
@@ -128,7 +130,8 @@ def row(v: Any, runs: list[dict[str, Any]]) -> dict[str, Any]:
     dist = np.array([r["final"]["measures"]["distance"] for r in runs])
     return {"value": v, "runs": len(runs), "adjusted": float(adj.mean()),
             "adjusted_sd": float(adj.std()), "successes": sum(ok),
-            "distance": float(np.median(dist)), "wall": sum(r["wall_s"] for r in runs)}
+            "distance": float(np.median(dist)), "wall": sum(r["wall_s"] for r in runs),
+            "simulated": float(np.mean([r["simulated"] for r in runs]))}
 
 
 def values(e: Experiment, quick: bool) -> tuple[Any, ...]:
@@ -137,19 +140,40 @@ def values(e: Experiment, quick: bool) -> tuple[Any, ...]:
 
 def table(e: Experiment, data: dict[Any, list[dict[str, Any]]], quick: bool) -> str:
     label = e.axis.removeprefix("gep_").replace("_", " ") if e.axis else "config"
-    lines = [f"| {label} | runs | best adjusted fitness, mean ± sd | successes | "
-             "median final distance | paper | run time, summed |", "|---|---|---|---|---|---|---|"]
+    lines = [f"| {label} | runs | best adjusted fitness, mean ± sd | successes (95 % interval) "
+             "| median final distance | controllers simulated per run | paper | "
+             "run time, summed |", "|---|---|---|---|---|---|---|---|"]
     for v in values(e, quick):
         if v not in data:
-            lines.append(f"| {v if v is not None else 'paper'} | 0 | not run | | | "
+            lines.append(f"| {v if v is not None else 'paper'} | 0 | not run | | | | "
                          f"{e.paper.get(v, '')} | |")
             continue
         r = row(v, data[v])
+        lo, hi = wilson(r["successes"], r["runs"])
         lines.append(f"| {v if v is not None else 'paper'} | {r['runs']} | {r['adjusted']:.3f} ± "
-                     f"{r['adjusted_sd']:.3f} | {r['successes']}/{r['runs']} | "
-                     f"{100 * r['distance']:.1f} % | {e.paper.get(v, '')} | "
-                     f"{r['wall'] / 60:.0f} min |")
-    return "\n".join(lines)
+                     f"{r['adjusted_sd']:.3f} | {r['successes']}/{r['runs']} ({lo:.2f}–{hi:.2f}) "
+                     f"| {100 * r['distance']:.1f} % | {r['simulated']:.0f} | "
+                     f"{e.paper.get(v, '')} | {r['wall'] / 60:.0f} min |")
+    return "\n".join(lines) + tests(e, data, quick)
+
+
+def tests(e: Experiment, data: dict[Any, list[dict[str, Any]]], quick: bool) -> str:
+    """Significance tests under the table: is there one success rate along a sweep (its
+    complete settings only: a partial one may hold chosen seeds); is a repeated config's
+    count the paper's?"""
+    seeds = len(QUICK_SEEDS if quick else SEEDS)
+    rows = [row(v, runs) for v, runs in data.items() if len(runs) == seeds]
+    k, n = [r["successes"] for r in rows], [r["runs"] for r in rows]
+    out = []
+    if e.axis and len(rows) > 1:
+        shown = ", ".join(str(r["value"]) for r in rows)
+        out.append(f"one success rate along the row ({shown}): permutation test "
+                   f"p = {equal_rates_p(k, n):.2f} (chi-square of the counts, 100 000 "
+                   "shuffles of the runs' outcomes, seed 0)")
+    if e.paper_successes is not None and rows:
+        out.append(f"{k[0]}/{n[0]} against the paper's {e.paper_successes}/10: Fisher's exact "
+                   f"p = {fisher_exact(k[0], n[0], e.paper_successes, 10):.2f} (two-sided)")
+    return "".join(f"\n\nTest: {line}." for line in out)
 
 
 def report(names: list[str], root: Path, quick: bool) -> None:
@@ -195,5 +219,4 @@ def main(argv: list[str] | None = None) -> None:
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, str(HERE))
     main()
