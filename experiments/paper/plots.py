@@ -8,6 +8,7 @@ from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
+from significance import wilson  # beside this script
 
 Data = dict[Any, list[dict[str, Any]]]
 # the paper's figures, read off its text (§4.1): best fitness per head length
@@ -60,12 +61,15 @@ def _sweep(e: Any, data: Data, out: Path, xlabel: str, log_x: bool = False) -> N
                 label="paper (Fig. 8)")
     a1.set(xlabel=xlabel, ylabel="best adjusted fitness", ylim=(0, 1))
     a1.legend(loc="lower right")
-    bars = a2.bar([str(x) for x in xs], rate, color="C2")
-    for bar, x in zip(bars, xs, strict=True):  # the counts: rows may hold fewer runs
-        wins = sum(bool(r["final"]["success"]) for r in data[x])
-        a2.annotate(f"{wins}/{len(data[x])}", (bar.get_x() + bar.get_width() / 2,
-                                               bar.get_height()), ha="center", va="bottom")
-    a2.set(xlabel=xlabel, ylabel="successful runs (%)", ylim=(0, 100))
+    wins = [sum(bool(r["final"]["success"]) for r in data[x]) for x in xs]
+    ci = np.array([wilson(w, len(data[x])) for w, x in zip(wins, xs, strict=True)]) * 100
+    bars = a2.bar([str(x) for x in xs], rate, color="C2", alpha=0.8,
+                  yerr=[np.subtract(rate, ci[:, 0]), np.subtract(ci[:, 1], rate)],
+                  error_kw={"capsize": 3, "ecolor": "0.3"})
+    for bar, w, x in zip(bars, wins, xs, strict=True):  # the counts: rows may hold fewer runs
+        a2.annotate(f"{w}/{len(data[x])}", (bar.get_x() + bar.get_width() / 2, 2),
+                    ha="center", va="bottom", color="white", fontsize=8)
+    a2.set(xlabel=xlabel, ylabel="successful runs (%, 95 % interval)", ylim=(0, 105))
     for a in (a1,) if log_x else ():
         a.set_xscale("log")
     _save(fig, out / f"{e.name}.png")
