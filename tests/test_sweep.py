@@ -64,12 +64,12 @@ def test_paper_experiments_quick_mode(tmp_path: Path) -> None:
     script = ROOT / "experiments" / "paper" / "paper.py"
     out = subprocess.run([sys.executable, str(script), "--quick", "--root", str(tmp_path)],
                          capture_output=True, text=True, timeout=600, check=True).stdout
-    for title in ("Fig. 7", "Figs. 8-9", "Fig. 10", "Phase", "Madzia"):
+    for title in ("Fig. 7", "Figs. 8-9", "Fig. 10", "Phase", "Madzia", "Search budget"):
         assert f"### {title}" in out
     assert "not run" not in out
     assert "Test: one success rate along the row (3, 10): permutation test p = " in out
     assert "against the paper's 10/10: Fisher's exact p = " in out
-    for name in ("fig7", "heads", "population", "phase", "madzia"):
+    for name in ("fig7", "heads", "population", "phase", "madzia", "budget"):
         png = (tmp_path / "figures" / f"{name}.png").read_bytes()
         assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 5000
     # 2 seeds x 5 distinct configurations: fig7's is also head 10, population 10 and P = 3

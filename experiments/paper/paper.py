@@ -20,6 +20,7 @@ Madzia over the box within 5 % of the start distance, the trunk never touching t
 from __future__ import annotations
 
 import argparse
+import itertools
 import sys
 import time
 from dataclasses import dataclass, field
@@ -167,9 +168,10 @@ def tests(e: Experiment, data: dict[Any, list[dict[str, Any]]], quick: bool) -> 
     out = []
     if e.axis and len(rows) > 1:
         shown = ", ".join(str(r["value"]) for r in rows)
+        p = equal_rates_p(k, n)
         out.append(f"one success rate along the row ({shown}): permutation test "
-                   f"p = {equal_rates_p(k, n):.2f} (chi-square of the counts, 100 000 "
-                   "shuffles of the runs' outcomes, seed 0)")
+                   f"p {f'= {p:.2f}' if p >= 0.005 else '< 0.005'} (chi-square of the counts, "
+                   "100 000 shuffles of the runs' outcomes, seed 0)")
     if e.paper_successes is not None and rows:
         out.append(f"{k[0]}/{n[0]} against the paper's {e.paper_successes}/10: Fisher's exact "
                    f"p = {fisher_exact(k[0], n[0], e.paper_successes, 10):.2f} (two-sided)")
@@ -187,12 +189,41 @@ def report(names: list[str], root: Path, quick: bool) -> None:
     refresh(root)
     figures = root / "figures"
     figures.mkdir(parents=True, exist_ok=True)
+    jumper: dict[str, dict[str, Any]] = {}  # every Jumper run shown, once (fig7 = head 10)
     for name in names:
         e = EXPERIMENTS[name]
         data = collect(e, root, quick)
         print(f"\n### {e.title}\n\n{table(e, data, quick)}")
         if data:
             FIGURES[name](e, data, figures)
+        if e.task == "jumper":
+            jumper.update((r["key"], r) for runs in data.values() for r in runs)
+    if jumper:
+        runs = list(jumper.values())
+        print(f"\n### Search budget: the Jumper's success against the controllers a run "
+              f"simulates\n\n{budget_table(runs)}")
+        FIGURES["budget"](runs, figures)
+
+
+BUDGET_EDGES = (0, 1000, 2000, 3000, 4000, 5000, 7000, 1_000_000)
+
+
+def budget_table(runs: list[dict[str, Any]]) -> str:
+    """Success rate of all Jumper runs of the sweeps, binned by the number of distinct
+    controllers each simulated (cache hits excluded): how much search a success takes."""
+    lines = ["| controllers simulated per run | runs | successes (95 % interval) | "
+             "best adjusted fitness, mean |", "|---|---|---|---|"]
+    for lo, hi in itertools.pairwise(BUDGET_EDGES):
+        inside = [r for r in runs if lo <= r["simulated"] < hi]
+        if not inside:
+            continue
+        k = sum(bool(r["final"]["success"]) for r in inside)
+        a, b = wilson(k, len(inside))
+        span = f"{lo}–{hi - 1}" if hi < BUDGET_EDGES[-1] else f"≥ {lo}"
+        mean = np.mean([r["final"]["adjusted"] for r in inside])
+        lines.append(f"| {span} | {len(inside)} | {k}/{len(inside)} ({a:.2f}–{b:.2f}) | "
+                     f"{mean:.3f} |")
+    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> None:

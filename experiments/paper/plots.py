@@ -87,5 +87,23 @@ def phase(e: Any, data: Data, out: Path) -> None:
     _sweep(e, data, out, "maximal generations P", log_x=True)
 
 
-FIGURES: dict[str, Callable[[Any, Data, Path], None]] = {
-    "fig7": fig7, "heads": heads, "population": population, "phase": phase, "madzia": fig7}
+def budget(runs: list[dict[str, Any]], out: Path) -> None:
+    """Each Jumper run as a point: distinct controllers simulated against final distance,
+    marked by success (a failure below the dashed 10 % line hit its head)."""
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    sim = np.array([r["simulated"] for r in runs])
+    dist = np.array([r["final"]["measures"]["distance"] for r in runs])
+    ok = np.array([bool(r["final"]["success"]) for r in runs])
+    ax.scatter(sim[ok], dist[ok], s=14, color="C2", label=f"successful ({ok.sum()})")
+    ax.scatter(sim[~ok], dist[~ok], s=14, color="C3", marker="x",
+               label=f"failed ({(~ok).sum()})")
+    ax.axhline(0.1, color="0.5", lw=0.8, ls="--")
+    ax.set(xscale="log", yscale="log", xlabel="distinct controllers simulated in the run",
+           ylabel="final distance ÷ initial", title=f"Jumper: all {len(runs)} runs of the sweeps")
+    ax.legend(loc="lower left")
+    _save(fig, out / "budget.png")
+
+
+FIGURES: dict[str, Callable[..., None]] = {
+    "fig7": fig7, "heads": heads, "population": population, "phase": phase, "madzia": fig7,
+    "budget": budget}

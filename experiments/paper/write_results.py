@@ -15,7 +15,7 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 TABLES = {"fig7": "Fig. 7", "heads": "Figs. 8-9", "population": "Fig. 10", "phase": "Phase",
-          "madzia": "Madzia"}
+          "madzia": "Madzia", "budget": "Search budget"}
 
 
 def report_tables() -> dict[str, str]:
