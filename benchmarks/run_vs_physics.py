@@ -1,7 +1,7 @@
 """A whole paper-config Jumper run ÷ the naive cost of its physics, measured in one script.
 
 The run: `emot evolve jumper` with the EMOT paper's parameters (population 100, 50
-generations, 20 s at 0.01 s), no artifacts. The naive cost: 5000 individuals x 2000 steps
+generations, 20 s), no artifacts. The naive cost: 5000 individuals x the run's steps
 simulated open-loop with `mujoco.batch.Batch.rollout`, 100 at a time, same threads (zero
 controls: the physics of a standing character, the cheapest motion; a real population hops
 and collides more, so this understates the naive cost). The ratio is below 1 when the
@@ -55,10 +55,11 @@ def main() -> None:
         result = runner.evolve(config, Path(tmp) / "run")
         run_s = time.perf_counter() - start
     simulated = sum(x["simulated"] for x in result.log)
-    naive_s = naive_physics(100, 50, 2000, threads)
+    steps = round(20.0 / sim_model.load("jumper").model.opt.timestep)
+    naive_s = naive_physics(100, 50, steps, threads)
     print(f"run: {run_s:.1f} s (simulated {simulated} of 5000 individuals, the rest from the "
           "phenotype cache)")
-    print(f"naive physics, 5000 x 2000 steps open loop: {naive_s:.1f} s")
+    print(f"naive physics, 5000 x {steps} steps open loop: {naive_s:.1f} s")
     print(f"ratio run / naive physics: {run_s / naive_s:.2f}")
 
 

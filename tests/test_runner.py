@@ -19,7 +19,7 @@ TINY = cfg.RunConfig(generations=4, duration=0.5, head=5, gep=GepConfig(populati
 
 def strip(log):
     """Log lines without what depends on the machine or on the process's phenotype cache."""
-    return [{k: v for k, v in line.items() if k not in ("wall_s", "simulated", "cache_hits")}
+    return [{k: v for k, v in line.items() if k not in ("wall_s", "cpu_s", "simulated", "cache_hits")}
             for line in log]
 
 
@@ -85,12 +85,14 @@ def test_portable_controller_replays_the_trajectory(tmp_path):
     mujoco.mj_resetData(model, data)
     mujoco.mj_forward(model, data)
     qpos = [data.qpos.copy()]
-    for _ in range(round(content["duration"] / content["timestep"])):
-        ctl.control(data)
-        for _ in range(content["control_interval"]):
-            mujoco.mj_step(model, data)
-            mujoco.mj_forward(model, data)
-        qpos.append(data.qpos.copy())
+    assert content["control_interval"] == 2 and content["frame_every"] == 2  # the Jumper's
+    for step in range(round(content["duration"] / content["timestep"])):
+        if step % content["control_interval"] == 0:
+            ctl.control(data)
+        mujoco.mj_step(model, data)
+        mujoco.mj_forward(model, data)
+        if (step + 1) % content["frame_every"] == 0:
+            qpos.append(data.qpos.copy())
     assert np.array_equal(np.array(qpos), np.load(folder / "trajectory.npz")["qpos"])
 
 

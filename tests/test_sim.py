@@ -35,7 +35,11 @@ def test_jumper_is_the_papers(jumper):
     assert jumper.terminals[:5] == ("t", "k0", "k1", "k2", "k3")
     assert "target[0]" in jumper.terminals and "head_hit" in jumper.terminals
     assert m.site("target").id >= 0
-    assert m.opt.timestep == 0.01
+    # the paper's 0.01 s simulation step is the controller's: two 0.005 s physics steps
+    assert m.opt.timestep == 0.005
+    from emot.tasks.jumper import TASK
+
+    assert TASK.control_interval == 2 and TASK.frame_every == 2
 
 
 def test_madzia_has_twelve_joints_and_a_box(madzia):
@@ -112,7 +116,7 @@ def test_unstable_simulation_is_flagged(jumper):
 def test_time_advances_by_the_timestep(jumper):
     trace = rollout(jumper, lambda x, out: out.fill(0.0), 2, 100, Recording(("qpos",), 10),
                     nthread=1)
-    assert np.allclose(trace.time, np.arange(11) * 0.1)
+    assert np.allclose(trace.time, np.arange(11) * 10 * jumper.model.opt.timestep)
 
 
 BAD_MODELS = {

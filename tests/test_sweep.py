@@ -26,7 +26,10 @@ def test_key_is_the_result_not_how_it_is_computed() -> None:
 def _same_result(a: dict, b: dict) -> None:
     assert a["key"] == b["key"]
     assert a["final"] == b["final"]
-    assert a["generations"] == b["generations"]
+    def results(g: dict) -> dict:  # without the CPU time each generation took
+        return {k: v for k, v in g.items() if k != "cpu_s"}
+
+    assert results(a["generations"]) == results(b["generations"])
 
 
 def test_cached_runs_are_not_run_again(tmp_path: Path) -> None:

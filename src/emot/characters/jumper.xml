@@ -6,7 +6,10 @@
      Terminals are the <sensor> channels below; outputs are the <velocity> actuators, in order. -->
 <mujoco model="jumper">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.01" integrator="implicitfast" cone="pyramidal" iterations="20"
+  <!-- 0.005 s physics steps, the controller every 2 steps (the paper's 0.01 s): contacts stiffen
+       with the step (solref >= 2 timesteps), and a landing base sinks half as deep
+       (benchmarks/RESULTS.md, "Contacts and the timestep") -->
+  <option timestep="0.005" integrator="implicitfast" cone="pyramidal" iterations="20"
           ls_iterations="10"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
@@ -16,7 +19,7 @@
 
   <default>
     <joint damping="0.02" armature="0.005"/>
-    <geom friction="1.0 0.005 0.0001" condim="3" contype="1" conaffinity="1"/>
+    <geom friction="1.0 0.005 0.0001" condim="3" contype="1" conaffinity="1" solref="0.01 1"/>
     <velocity kv="10" ctrlrange="-12 12" forcerange="-40 40"/>
     <default class="scene">
       <geom contype="2" conaffinity="1" rgba="0.55 0.6 0.65 1"/>
@@ -96,5 +99,7 @@
     <!-- where the target is, seen from the bearing (which sets the direction of a jump) -->
     <framepos name="target" objtype="site" objname="target" reftype="body" refname="bearing"/>
     <contact name="head_hit" body1="head" body2="world" data="found" reduce="mindist"/>
+    <!-- the whole lamp against the scene: contacts and the deepest one (emot.quality) -->
+    <contact name="ground" subtree1="base" body2="world" data="found dist" reduce="mindist"/>
   </sensor>
 </mujoco>

@@ -169,6 +169,12 @@ def summary(result: runner.RunResult) -> None:
     print(f"best fitness: {fit['standardized']:.4f} (adjusted {fit['adjusted']:.4f}), "
           f"success: {fit['success']}")
     print("measures: " + ", ".join(f"{k} {v:.4g}" for k, v in fit["measures"].items()))
+    if "quality" in fit:
+        from emot.quality import describe
+
+        q = fit["quality"]
+        print(f"motion quality: {'passes' if q['all_passed'] else 'fails'} "
+              f"({describe(q['values'], q['passed'])})")
     for gene in result.best["genes"]:
         print(f"  {gene['actuator']} = {gene['expression']}")
 

@@ -16,7 +16,8 @@ from emot.run import controller
 
 
 def simulate(run: Path) -> dict[str, np.ndarray]:
-    """time, qpos, qvel, xpos, xquat, sensordata `[F, ...]`, one frame per control step."""
+    """time, qpos, qvel, xpos, xquat, sensordata `[F, ...]`, one frame every `frame_every`
+    physics steps (as the run's trajectory.npz)."""
     run = Path(run)
     content = controller.read(run / "best.json")
     try:
@@ -32,14 +33,16 @@ def simulate(run: Path) -> dict[str, np.ndarray]:
     times = [data.time]
     steps = round(content["duration"] / content["timestep"])
     interval = int(content["control_interval"])
+    every = int(content.get("frame_every", 1))
     for step in range(steps):
         if step % interval == 0:
             ctl.control(data)
         mujoco.mj_step(model, data)
         mujoco.mj_forward(model, data)
-        for f in fields:
-            frames[f].append(getattr(data, f).copy())
-        times.append(data.time)
+        if (step + 1) % every == 0:
+            for f in fields:
+                frames[f].append(getattr(data, f).copy())
+            times.append(data.time)
     out = {f: np.array(v) for f, v in frames.items()}
     out["time"] = np.array(times)
     return out

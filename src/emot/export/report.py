@@ -135,6 +135,28 @@ def _flatten(data: dict[str, Any], prefix: str = "") -> list[tuple[str, str]]:
     return rows
 
 
+def quality_badges(fit: dict[str, Any]) -> str:
+    """The motion-quality verdicts as badges (pass / fail / not judged), each with its
+    number and a line saying what it means; empty for a run written before emot.quality."""
+    from emot.quality import MEANING, describe
+
+    q = fit.get("quality")
+    if not q:
+        return ""
+    items = []
+    for name, value in q["values"].items():
+        passed = q["passed"].get(name)
+        kind = {True: "pass", False: "fail", None: "info"}[passed]
+        mark = {True: "✓ ", False: "✗ ", None: ""}[passed]
+        text = describe({name: value}, {})
+        items.append(f'<li class="badge {kind}" data-measure="{html.escape(name)}">'
+                     f"{mark}{html.escape(text)}<small>{html.escape(MEANING[name])}</small></li>")
+    head = ("Motion quality: every judged measure passes" if q["all_passed"] else
+            "Motion quality: fails " + ", ".join(k for k, v in q["passed"].items() if v is False))
+    return (f'<h2 id="quality">{html.escape(head)}</h2>'
+            f'<ul class="badges">{"".join(items)}</ul>')
+
+
 def render(run: Path, fps: float = 30.0) -> str:
     run = Path(run)
     best = controller.read(run / "best.json")
@@ -166,6 +188,7 @@ def render(run: Path, fps: float = 30.0) -> str:
         "@SUBTITLE@": html.escape(f"seed {config.get('seed')}, population "
                                   f"{config.get('gep', {}).get('population_size')}, "
                                   f"{len(log)} generations"),
+        "@QUALITY@": quality_badges(fit),
         "@CHART@": fitness_chart(log),
         "@METRICS@": metrics,
         "@FORMULAS@": f"<table>{rows}</table>",

@@ -40,7 +40,7 @@ class RunConfig:
     function_probability: float = 0.75
     duration: float = 0.0  # seconds; 0 means the task's
     frame_every: int = 0  # physics steps per recorded frame; 0 means the task's
-    control_interval: int = 1  # physics steps per control step
+    control_interval: int = 0  # physics steps per control step; 0 means the task's
     stop_fitness: float = 0.0  # stop when the best standardized fitness is at or below it
     threads: int = 0  # physics threads; 0 means all cores
     cache: bool = True  # reuse the simulation of an already simulated phenotype
@@ -57,8 +57,8 @@ def check(c: RunConfig) -> None:
         raise EmotError(f"generations must be at least 1, not {c.generations}")
     if c.duration < 0:
         raise EmotError(f"duration must be positive (seconds), not {c.duration}")
-    if c.frame_every < 0 or c.control_interval < 1:
-        raise EmotError("frame_every must be >= 0 and control_interval >= 1")
+    if c.frame_every < 0 or c.control_interval < 0:
+        raise EmotError("frame_every and control_interval must be >= 0 (0: the task's)")
     if c.threads < 0:
         raise EmotError(f"threads must be >= 0 (0: all cores), not {c.threads}")
     if c.constants < 0:

@@ -43,8 +43,9 @@ def function_table(spec: GenomeSpec) -> dict[str, Any]:
 
 def controller_dict(spec: GenomeSpec, character: Character, individual: Population,
                     timestep: float, control_interval: int, duration: float,
-                    fitness: dict[str, Any]) -> dict[str, Any]:
-    """The controller file's content for individual 0 of `individual`."""
+                    fitness: dict[str, Any], frame_every: int = 1) -> dict[str, Any]:
+    """The controller file's content for individual 0 of `individual` (`frame_every`: the
+    physics steps between two frames of the run's trajectory.npz)."""
     names = spec.symbol_names
     genes = []
     for g, actuator in enumerate(character.actuators):
@@ -64,7 +65,7 @@ def controller_dict(spec: GenomeSpec, character: Character, individual: Populati
             for i, a in enumerate(character.actuators)}
     return {"format": FORMAT, "model": "model.xml", "timestep": timestep,
             "control_interval": control_interval, "duration": duration,
-            "semantics": SEMANTICS, "terminals": terminals,
+            "frame_every": frame_every, "semantics": SEMANTICS, "terminals": terminals,
             "functions": function_table(spec), "output_clipping": clip, "genes": genes,
             "fitness": fitness}
 

@@ -21,6 +21,7 @@ from typing import Any
 
 import numpy as np
 
+from emot import quality
 from emot.errors import EmotError
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
@@ -29,10 +30,12 @@ from emot.run import checkpoint, controller
 from emot.run import config as cfg
 from emot.run.evaluate import Evaluation, Evaluator, Simulation, simulate
 from emot.sim.model import Character, from_xml, load
+from emot.sim.rollout import Trace
 from emot.tasks.base import Context, Task
 from emot.tasks.loader import load_task
 
 Hook = Callable[[dict[str, Any]], None]
+TRAJECTORY_FIELDS = ("qpos", "qvel", "xpos", "xquat", "sensordata")
 
 
 @dataclass
@@ -87,8 +90,8 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
     n_steps = round(duration / character.model.opt.timestep)
     if n_steps < 1:
         raise EmotError(f"duration {duration} s is shorter than one timestep")
-    sim = Simulation(n_steps, config.frame_every or task.frame_every, config.control_interval,
-                     config.threads)
+    sim = Simulation(n_steps, config.frame_every or task.frame_every,
+                     config.control_interval or task.control_interval, config.threads)
     return Run(folder, config, task, character, Engine(spec, config.gep), sim, executor, given)
 
 
@@ -162,13 +165,16 @@ def _restore_log(folder: Path, ck: checkpoint.Checkpoint) -> None:
 def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook, ...]
           ) -> RunResult:
     generations = run.config.generations
+    judged: dict[bytes, dict[str, Any]] = {}  # the quality of each best so far, by phenotype
     while True:
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), time.process_time()
         context = Context(state.generation + 1, generations)
         pop = run.engine.ask(state)
         ev = run.evaluator.evaluate(pop, context)
-        line = log_line(run, context, ev, time.perf_counter() - start)
         best = int(np.argmin(ev.fitness))
+        line = log_line(run, context, ev, time.perf_counter() - start)
+        line["best_quality"] = _best_quality(run, pop.take(np.array([best])), judged)
+        line["cpu_s"] = time.process_time() - cpu  # every thread of this process
         last = context.generation >= generations
         if last or ev.fitness[best] <= run.config.stop_fitness:
             _append_log(run.folder, line)
@@ -215,6 +221,32 @@ def log_line(run: Run, context: Context, ev: Evaluation, wall: float) -> dict[st
     }
 
 
+def _best_quality(run: Run, best: Population, judged: dict[bytes, dict[str, Any]]
+                  ) -> dict[str, Any]:
+    """The motion quality of a generation's best (simulated again, once per phenotype)."""
+    from emot.gep.karva import compile_population, expressed_key
+
+    key = expressed_key(compile_population(run.engine.spec, best), 0)
+    if key not in judged:
+        judged[key] = judge_motion(run, best_motion(run, best))
+    return judged[key]
+
+
+def best_motion(run: Run, best: Population) -> Trace:
+    """The motion of one individual with every field the artifacts need."""
+    from emot.gep.karva import compile_population
+
+    return simulate(run.character, run.task, compile_population(run.engine.spec, best),
+                    run.sim, fields=TRAJECTORY_FIELDS)
+
+
+def judge_motion(run: Run, trace: Trace) -> dict[str, Any]:
+    """emot.quality of the first scenario's motion, judged by the task's thresholds."""
+    values = quality.assess(run.character.model, trace.time, trace["qpos"][0],
+                            trace["qvel"][0], trace["xpos"][0])
+    return quality.verdict(values, run.task.quality)
+
+
 def _flag_counts(status: np.ndarray) -> dict[str, int]:
     """Failed simulations by kind (see emot.sim.rollout.STATUS_NAMES)."""
     from emot.sim.rollout import STATUS_NAMES
@@ -231,25 +263,23 @@ def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
     """Write best.json and trajectory.npz; return the result."""
     measures = {k: float(v) for k, v in _mean_measures(ev, index).items()}
     success = run.task.success(_mean_measures(ev, index)) if run.task.success else None
+    trace = best_motion(run, best)
     fitness = {"standardized": float(ev.fitness[index]),
                "adjusted": float(adjusted(ev.fitness[index:index + 1])[0]),
                "measures": measures,
-               "success": None if success is None else bool(np.all(success))}
+               "success": None if success is None else bool(np.all(success)),
+               "quality": judge_motion(run, trace)}
     content = controller.controller_dict(
         run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
-        run.sim.control_interval, run.duration, fitness)
+        run.sim.control_interval, run.duration, fitness, run.sim.frame_every)
     controller.write(run.folder / "best.json", content)
-    write_trajectory(run, best)
+    write_trajectory(run, trace)
     log = [json.loads(x) for x in (run.folder / "log.jsonl").read_text().splitlines()]
     return RunResult(run.folder, content, log)
 
 
-def write_trajectory(run: Run, best: Population) -> None:
-    from emot.gep.karva import compile_population
-
-    programs = compile_population(run.engine.spec, best)
-    trace = simulate(run.character, run.task, programs, run.sim,
-                     fields=("qpos", "qvel", "xpos", "xquat", "sensordata"))
+def write_trajectory(run: Run, trace: Trace) -> None:
+    """trajectory.npz: the first scenario of the best's motion."""
     m = run.character.model
     tmp = run.folder / "trajectory.npz.tmp"
     with open(tmp, "wb") as fh:

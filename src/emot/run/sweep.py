@@ -75,13 +75,15 @@ def summarize(config: cfg.RunConfig, result: runner.RunResult) -> dict[str, Any]
         "key": key(config),
         "config": cfg.to_dict(cfg.replace(config, threads=0, cache=True)),
         "final": result.best["fitness"],
-        "generations": {name: [line[name] for line in log]
-                        for name in ("best", "best_adjusted", "mean_adjusted", "best_success")},
+        "generations": {name: [line.get(name) for line in log]
+                        for name in ("best", "best_adjusted", "mean_adjusted", "best_success",
+                                     "cpu_s")},
         "best_measures": {name: [line["best_measures"][name] for line in log]
                           for name in log[0]["best_measures"]},
         "simulated": sum(line["simulated"] for line in log),
         "cache_hits": sum(line["cache_hits"] for line in log),
         "wall_s": sum(line["wall_s"] for line in log),
+        "cpu_s": sum(line.get("cpu_s", 0.0) for line in log),
     }
 
 

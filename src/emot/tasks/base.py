@@ -14,12 +14,14 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import mujoco
 import numpy as np
 
 from emot.errors import EmotError
+from emot.quality import Anatomy, Thresholds
 from emot.sim.model import Character
 from emot.sim.rollout import Trace
 
@@ -56,11 +58,13 @@ class Task:
     score: Callable[[Measures, Context], np.ndarray] | None = None
     duration: float = 20.0
     frame_every: int = 1  # physics steps per recorded frame: 2000 slots over 20 s at 0.01 s
+    control_interval: int = 1  # physics steps per control step (the programs' step)
     record: tuple[str, ...] = ("sensordata", "qpos", "qvel")
     scenarios: tuple[Scenario, ...] = (Scenario(),)
     success: Callable[[Measures], np.ndarray] | None = None
     senses: tuple[str, ...] | None = None  # sensors the controller reads; None: all
     description: str = ""
+    quality: Thresholds = field(default_factory=Thresholds)  # how emot.quality judges motion
 
     def standardized(self, measures: Measures, context: Context) -> np.ndarray:
         if self.score is not None:
@@ -96,10 +100,27 @@ class TaskTrace:
         """Sensor `name` over time: `[N, F, dim]`."""
         return self.field("sensordata")[:, :, self.character.sensor_slice(name)]
 
-    def hinge_qpos_addresses(self) -> np.ndarray:
-        m = self.character.model
-        hinge = [j for j in range(m.njnt) if m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE]
-        return m.jnt_qposadr[hinge]
+    @cached_property
+    def anatomy(self) -> Anatomy:
+        """The character's root body, its hinges and the ground (emot.quality)."""
+        return Anatomy.of(self.character.model)
+
+    def root_quat(self) -> np.ndarray:
+        """Orientation (w, x, y, z) of the root body: `[N, F, 4]`."""
+        adr = self._root_qpos()
+        return self.field("qpos")[:, :, adr + 3 : adr + 7]
+
+    def root_velocity(self) -> tuple[np.ndarray, np.ndarray]:
+        """The root's linear (world, m/s) and angular (rad/s) velocity: `[N, F, 3]` each."""
+        self._root_qpos()
+        dof = self.anatomy.root_dof
+        qvel = self.field("qvel")
+        return qvel[:, :, dof : dof + 3], qvel[:, :, dof + 3 : dof + 6]
+
+    def _root_qpos(self) -> int:
+        if self.anatomy.root_qpos < 0:
+            raise EmotError("the character has no freejoint: its root is fixed in the world")
+        return self.anatomy.root_qpos
 
     def hinge_dof_addresses(self) -> np.ndarray:
         m = self.character.model

@@ -1,17 +1,42 @@
-"""Madzia: go strictly over the box without the trunk touching the floor (EMOT §4.2).
+"""Madzia: go strictly over the box, walking, without the trunk touching the floor (EMOT §4.2).
 
-    evaluation = normalized distance + safety
-- normalized distance: horizontal distance from the trunk's centre to the box's centre at the
-  end, / the initial one (the box may move: the paper's spider pushed it);
-- safety: 1 if the trunk touched the floor in any frame (`trunk_floor` contact sensor), else 0.
+    phase = sqrt(recent generation / max number of generations)
+    style = 1                                                  if the trunk touched the floor
+          = 0.25 (pose + velocity sum + smoothness + hops)     otherwise
+    evaluation = normalized distance + phase * style
+
+The paper's fitness has two parts, "a measure of distance and a safety rule"; the style
+term, weighted by the phase as in the Jumper's Pseudocode 3, reads its other words:
+"keeping her equilibrium", "stands up over the box", and walking ("we set Madzia's mass and
+strength of muscles very carefully so as to prevent it from jumping"). Each term in [0, 1]:
+- normalized distance: horizontal distance from the trunk's centre to the box's centre at
+  the end, / the initial one (the box may move: the paper's spider pushed it);
+- safety: the trunk touched the floor in any frame (`trunk_floor` contact sensor);
+- pose (equilibrium): the trunk's tilt at the end, 0 at 0°, 1 at 60°;
+- velocity sum (standing, not still walking): the fastest joint (and the trunk's rotation)
+  over the last second, log scale from 0.05 rad/s (0) to 20 rad/s (1), with the trunk's
+  speed (m/s) on the same scale;
+- smoothness: chatter (fast reversals per second of the worst joint, 0 at 2/s, 1 at 20/s)
+  and sinking into the floor (0 at 5 mm, 1 at 3 cm), averaged;
+- hops (walking): the share of frames with all four feet off the ground, 0 at 5 %, 1 at 50 %.
+
+Success (animator-grade): the trunk over the box (within 5 % of the start distance), tilted
+at most 30°, never touching the floor, every joint slower than 0.05 rad/s and the trunk
+slower than 0.05 m/s over the last second, fewer than 2 fast reversals per second, never
+deeper than 1 cm into the floor, and all four feet off the ground together in under 5 % of
+the frames. `paper_success` keeps the old notion (within 5 %, the trunk never touched).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from emot.quality import Thresholds
 from emot.tasks import terms
 from emot.tasks.base import Context, Measures, Task, TaskTrace
+
+QUALITY = Thresholds(tilt=30.0, still=0.05, root_speed=0.05, chatter=2.0, penetration=0.01,
+                     airborne=0.05)
 
 
 def measure(trace: TaskTrace) -> Measures:
@@ -22,17 +47,40 @@ def measure(trace: TaskTrace) -> Measures:
     return {
         "distance": end / np.maximum(start, 1e-9),
         "trunk_touches": terms.contact_frames(trace.sensor("trunk_floor")),
+        **terms.motion_quality(trace),
     }
 
 
 def score(m: Measures, context: Context) -> np.ndarray:
-    return m["distance"] + (m["trunk_touches"] > 0)
+    clamp = terms.clamp
+    velocity = terms.log_scale(np.maximum(m["still"], m["root_speed"]), 0.05, 20.0)
+    smooth = 0.5 * (terms.log_scale(m["chatter"], 2.0, 20.0)
+                    + terms.log_scale(m["penetration"], 0.005, 0.03))
+    hops = clamp((m["airborne"] - 0.05) / 0.45)
+    style = np.where(m["trunk_touches"] > 0, 1.0,
+                     0.25 * (clamp(m["tilt"] / 60.0) + velocity + smooth + hops))
+    return m["distance"] + context.phase * style
 
 
 def success(m: Measures) -> np.ndarray:
-    """The trunk ends over the box (within 5 % of the start distance) and never touched."""
+    """Animator-grade: over the box, upright, standing still, walking, never on the trunk."""
+    ok = (m["distance"] <= 0.05) & (m["trunk_touches"] == 0)
+    for passed in QUALITY.judge(m).values():
+        if passed is not None:
+            ok = ok & passed
+    return ok
+
+
+def paper_success(m: Measures) -> np.ndarray:
+    """The notion used before motion quality: within 5 %, the trunk never touched."""
     return (m["distance"] <= 0.05) & (m["trunk_touches"] == 0)
 
 
+# every sensor but the contacts, as before the ground sensor was added
+SENSES = ("leg1_yaw", "leg1_pitch", "leg1_knee", "leg2_yaw", "leg2_pitch", "leg2_knee",
+          "leg3_yaw", "leg3_pitch", "leg3_knee", "leg4_yaw", "leg4_pitch", "leg4_knee",
+          "trunk_pos", "trunk_vel", "box", "trunk_floor")
+
 TASK = Task(name="madzia", character="madzia", measure=measure, score=score,
-            success=success, description=__doc__.splitlines()[0])
+            success=success, senses=SENSES, description=__doc__.splitlines()[0],
+            quality=QUALITY)

@@ -5,7 +5,14 @@ Each is small and says exactly what it measures, so a task reads like its descri
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+
+from emot import quality
+
+if TYPE_CHECKING:
+    from emot.tasks.base import TaskTrace
 
 
 def clamp(x: np.ndarray, lo: float = 0.0, hi: float = 1.0) -> np.ndarray:
@@ -82,3 +89,35 @@ def velocity_sum(speeds: np.ndarray, time: np.ndarray, window: float = 1.0,
     if linear is not None:
         motion = motion + np.mean(np.linalg.norm(linear[:, last], axis=-1), axis=1)
     return motion
+
+
+def log_scale(x: np.ndarray, good: float, bad: float) -> np.ndarray:
+    """0 at or below `good`, 1 at or above `bad`, linear in log(x) between: a bounded term
+    that keeps a gradient over decades (a joint at 40 rad/s costs more than one at 1 rad/s,
+    which a clamp to [0, 1] of the raw value would not tell apart)."""
+    x = np.maximum(np.asarray(x, np.float64), good)
+    return np.clip(np.log(x / good) / np.log(bad / good), 0.0, 1.0)
+
+
+def motion_quality(trace: TaskTrace, ground: str = "ground") -> dict[str, np.ndarray]:
+    """The measures of emot.quality for every simulation of a trace: tilt (degrees, at the
+    end), still (rad/s), root_speed (m/s), chatter (1/s), penetration (m) and airborne share.
+
+    Penetration and ground contact come from the contact sensor `ground` (between the
+    character's subtree and the world, `data="found dist"`, `reduce="mindist"`), so the
+    batch needs no collision pass of its own; `emot.quality.assess` finds the same values
+    from a trajectory by collision detection (tested).
+    """
+    a = trace.anatomy
+    linear, angular = trace.root_velocity()
+    hinges = trace.field("qvel")[:, :, a.hinge_dofs]
+    contact = trace.sensor(ground)  # [N, F, 2]: found, dist
+    return {
+        "tilt": quality.tilt(trace.root_quat()[:, -1]),
+        "still": quality.fastest(np.concatenate([hinges, angular], axis=2), trace.time),
+        "root_speed": quality.fastest(np.linalg.norm(linear, axis=2, keepdims=True),
+                                      trace.time),
+        "chatter": quality.chatter(hinges, trace.time),
+        "penetration": quality.penetration(np.minimum(contact[:, :, 1], 0.0)),
+        "airborne": quality.airborne(contact[:, :, 0]),
+    }
