@@ -62,3 +62,73 @@ def test_unlimited_joints_are_wrapped():
     trace = Trace(np.array([0.0, 1.0]), {"qpos": qpos}, np.zeros(1, np.int8), np.zeros(1))
     angles = TaskTrace(ch, trace, (Scenario(),), 1).joint_angles()
     assert angles[0, 1, 0] == pytest.approx(0.25) and angles[0, 1, 1] == pytest.approx(0.5)
+
+
+GOOD_JUMPER = {"distance": 0.03, "head_hits": 0.0, "timing": 0.1, "angle_sum": 0.2,
+               "tilt": 1.0, "still": 0.01, "root_speed": 0.001, "chatter": 1.0,
+               "penetration": 0.004, "airborne": 0.2}
+
+
+@pytest.mark.parametrize("change", [
+    {"distance": 0.073},  # the old notion's success at 7 %: no longer one
+    {"tilt": 117.0},  # lying on its edge beside the target (issue: seed 1)
+    {"still": 19.6},  # the bearing still spinning
+    {"root_speed": 0.2},  # still sliding
+    {"chatter": 6.5},  # jitter
+    {"penetration": 0.023},  # sunk 2.3 cm into the floor
+    {"head_hits": 1.0},
+])
+def test_the_jumpers_success_is_animator_grade(change):
+    from emot.tasks import jumper
+
+    m = {k: np.array([v]) for k, v in GOOD_JUMPER.items()}
+    assert jumper.success(m)[0]
+    bad = {**m, **{k: np.array([v]) for k, v in change.items()}}
+    assert not jumper.success(bad)[0]
+    if list(change) in (["tilt"], ["still"], ["chatter"], ["penetration"]):
+        assert jumper.paper_success(bad)[0]  # what the old notion let through
+
+
+def test_the_jumpers_style_prefers_stillness_at_every_speed():
+    from emot.tasks import jumper
+
+    m = {k: np.array([v, v, v]) for k, v in GOOD_JUMPER.items()}
+    m["still"] = np.array([0.5, 13.0, 40.0])
+    f = jumper.score(m, Context(50, 50))
+    assert f[0] < f[1] < f[2]  # a clamp to [0, 1] of rad/s would tie 13 and 40
+
+
+def test_madzias_success_needs_walking_and_standing():
+    from emot.tasks import madzia
+
+    good = {"distance": 0.02, "trunk_touches": 0.0, "tilt": 5.0, "still": 0.01,
+            "root_speed": 0.01, "chatter": 0.5, "penetration": 0.003, "airborne": 0.01}
+    m = {k: np.array([v]) for k, v in good.items()}
+    assert madzia.success(m)[0]
+    for k, v in {"airborne": 0.15, "tilt": 40.0, "still": 1.0, "trunk_touches": 3}.items():
+        assert not madzia.success({**m, k: np.array([v])})[0], k
+    assert madzia.paper_success({**m, "airborne": np.array([0.15])})[0]
+
+
+@pytest.mark.parametrize("task", ["jumper", "madzia"])
+def test_every_packaged_task_keeps_the_contract(task, tmp_path):
+    """Same seed, same result; finite fitness >= 0; the quality measures inside the task's
+    own measures agree with emot.quality on the recorded best."""
+    from emot.gep.algorithm import GepConfig
+    from emot.run import config as cfg
+    from emot.run import runner
+
+    c = cfg.RunConfig(task=task, generations=2, duration=0.6, head=4,
+                      gep=GepConfig(population_size=6))
+    a = runner.evolve(c, tmp_path / "a")
+    b = runner.evolve(c, tmp_path / "b")
+    assert a.best == b.best
+    fit = a.best["fitness"]
+    assert np.isfinite(fit["standardized"]) and fit["standardized"] >= 0
+    assert isinstance(fit["success"], bool)
+    q = fit["quality"]
+    assert set(q["values"]) == {"tilt", "still", "root_speed", "chatter", "penetration",
+                                "airborne", "jerk"}
+    for name in ("tilt", "still", "root_speed", "chatter", "penetration", "airborne"):
+        assert fit["measures"][name] == pytest.approx(q["values"][name], rel=1e-9, abs=1e-12)
+    assert all("best_quality" in line and line["cpu_s"] >= 0 for line in a.log)

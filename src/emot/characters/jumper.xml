@@ -51,18 +51,18 @@
       <freejoint name="root"/>
       <geom name="base" type="box" size="0.2 0.2 0.03" mass="5" material="body"/>
       <body name="bearing" pos="0 0 0.045">
-        <joint name="k0" axis="0 0 1"/>
+        <joint name="k0" axis="0 0 1" armature="0.05"/>
         <geom name="bearing" type="cylinder" size="0.07 0.015" mass="0.2" material="joint"/>
         <body name="leg_lower" pos="0 0 0.015" euler="0 0.7 0">
-          <joint name="k1" axis="0 1 0" range="-0.7 0.7"/>
+          <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.2"/>
           <geom name="leg_lower" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                 mass="0.5" material="body"/>
           <body name="leg_upper" pos="0 0 0.33" euler="0 -1.4 0">
-            <joint name="k2" axis="0 1 0" range="-1.3 1.3"/>
+            <joint name="k2" axis="0 1 0" range="-1.3 1.3" armature="0.2"/>
             <geom name="leg_upper" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                   mass="0.5" material="body"/>
             <body name="head" pos="0 0 0.33" euler="0 0.7 0">
-              <joint name="k3" axis="1 0 0" range="-1.2 1.2"/>
+              <joint name="k3" axis="1 0 0" range="-1.2 1.2" armature="0.05"/>
               <geom name="head" type="capsule" fromto="0 0 0.02 0.12 0 0.05" size="0.05"
                     mass="0.4" material="head"/>
             </body>

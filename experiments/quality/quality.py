@@ -1,0 +1,90 @@
+"""Motion quality of the paper's experiments: Fig. 7 (Jumper, Table 2) and Madzia, seeds
+1-10, each run judged animator-grade (the packaged task's success) and by the old notion
+(`paper_success`), with the six quality numbers per seed.
+
+    .venv/bin/python experiments/quality/quality.py [jumper] [madzia] [--seeds 1-10]
+        [--population N] [--workers N] [--report]
+
+Runs are cached in experiments/quality/results (summaries, committed) and runs/ (run
+folders, ignored) by emot.run.sweep, so a second call only reports; `--report` never runs.
+Settings were chosen on tuning seeds 101-105; these seeds (1-10) are only reported.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from emot.run import config as cfg
+from emot.run.sweep import cached, run_sweep
+from emot.tasks.loader import load_task
+
+HERE = Path(__file__).resolve().parent
+COLUMNS = (("distance", "distance", lambda v: f"{100 * v:.1f} %"),
+           ("tilt", "tilt", lambda v: f"{v:.1f}°"),
+           ("still", "fastest joint, last s", lambda v: f"{v:.3g} rad/s"),
+           ("root_speed", "root speed, last s", lambda v: f"{v:.3g} m/s"),
+           ("chatter", "fast reversals/s", lambda v: f"{v:.2f}"),
+           ("penetration", "deepest sinking", lambda v: f"{100 * v:.2f} cm"),
+           ("airborne", "airborne frames", lambda v: f"{100 * v:.1f} %"))
+
+
+def seeds(text: str) -> list[int]:
+    lo, _, hi = text.partition("-")
+    return list(range(int(lo), int(hi or lo) + 1))
+
+
+def configs(task: str, seed_list: list[int], population: int | None) -> list[cfg.RunConfig]:
+    return [cfg.replace(cfg.RunConfig(), task=task, seed=s, gep_population_size=population)
+            for s in seed_list]
+
+
+def table(task: str, summaries: list[dict[str, Any]]) -> str:
+    """One row per run: the quality numbers, the task's own measure of its safety rule,
+    both verdicts."""
+    module = sys.modules[load_task(task).measure.__module__]
+    safety = "head_hits" if task == "jumper" else "trunk_touches"
+    head = ["seed", *(c[1] for c in COLUMNS), safety.replace("_", " "), "animator-grade",
+            "old notion", "CPU"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    new = old = 0
+    for s in summaries:
+        m = s["final"]["measures"]
+        ok_new = bool(s["final"]["success"])
+        ok_old = bool(module.paper_success({k: np.asarray(v) for k, v in m.items()}))
+        new, old = new + ok_new, old + ok_old
+        cells = [str(s["config"]["seed"]), *(fmt(m[k]) for k, _, fmt in COLUMNS),
+                 f"{m[safety]:.0f}", "**yes**" if ok_new else "no", "yes" if ok_old else "no",
+                 f"{s.get('cpu_s', 0) / 60:.1f} min"]
+        lines.append("| " + " | ".join(cells) + " |")
+    n = len(summaries)
+    lines.append(f"\nAnimator-grade: **{new}/{n}**; old notion: {old}/{n}.")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("tasks", nargs="*", default=["jumper", "madzia"])
+    p.add_argument("--seeds", default="1-10")
+    p.add_argument("--population", type=int, default=None)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--root", type=Path, default=HERE)
+    p.add_argument("--report", action="store_true", help="only report what is cached")
+    a = p.parse_args()
+    for task in a.tasks:
+        cs = configs(task, seeds(a.seeds), a.population)
+        if a.report:
+            summaries = [s for s in (cached(a.root.resolve(), c) for c in cs) if s]
+        else:
+            summaries = run_sweep(cs, a.root, workers=a.workers)
+        pop = cs[0].gep.population_size
+        print(f"\n### {task}, population {pop}, {cs[0].generations} generations, seeds "
+              f"{a.seeds}\n\n{table(task, summaries)}")
+
+
+if __name__ == "__main__":
+    main()
