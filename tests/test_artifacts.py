@@ -150,12 +150,21 @@ def test_report_in_headless_chromium(run):
         t1 = page.evaluate("window.emotPlayer.time()")
         page.wait_for_timeout(400)
         t2 = page.evaluate("window.emotPlayer.time()")
+        badges = page.locator(".badge").all()
+        shown = {b.get_attribute("data-measure"): (b.get_attribute("class"), b.inner_text())
+                 for b in badges}
         ARTIFACTS.mkdir(exist_ok=True)
         shot = page.locator("#player").screenshot(path=str(ARTIFACTS / "report-player.png"))
         page.screenshot(path=str(ARTIFACTS / "report.png"), full_page=True)
         browser.close()
     assert errors == []
     assert requests == [path.as_uri()]  # the page itself, nothing else
+    quality = json.loads((run / "best.json").read_text())["fitness"]["quality"]
+    assert set(shown) == set(quality["values"])  # a badge per measure, pass/fail as judged
+    for name, passed in quality["passed"].items():
+        kind = {True: "pass", False: "fail", None: "info"}[passed]
+        assert shown[name][0] == f"badge {kind}", name
+    assert "cm" in shown["penetration"][1] and "°" in shown["tilt"][1]
     assert (t2 - t1) % duration > 0.1  # the animation plays (it loops at the end)
     import imageio.v3 as iio
 

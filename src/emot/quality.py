@@ -53,8 +53,6 @@ class Thresholds:
         return out
 
 
-UNITS = {"tilt": "°", "still": "rad/s", "root_speed": "m/s", "chatter": "/s",
-         "penetration": "m", "airborne": "", "jerk": "m/s³"}
 MEANING = {
     "tilt": "tilt of the root body at the end (0° upright)",
     "still": "fastest joint over the last second",
@@ -206,15 +204,23 @@ def assess(model: mujoco.MjModel, time: np.ndarray, qpos: np.ndarray, qvel: np.n
     return out
 
 
+FORMATS = {"tilt": "{:.1f}°", "still": "{:.3f} rad/s", "root_speed": "{:.3f} m/s",
+           "chatter": "{:.2f}/s", "jerk": "{:.0f} m/s³"}
+
+
+def format_value(name: str, value: float) -> str:
+    if name == "penetration":
+        return f"{value * 100:.2f} cm"
+    if name == "airborne":
+        return f"{value * 100:.1f} %"
+    return FORMATS[name].format(value)
+
+
 def describe(quality: dict[str, float], verdicts: dict[str, bool | None]) -> str:
     """One line: each measure with its unit and ✓ / ✗ (nothing where it is not judged)."""
-    parts = []
-    for k, v in quality.items():
-        mark = {True: " ✓", False: " ✗", None: ""}[verdicts.get(k)]
-        value = f"{v * 100:.1f} %" if k == "airborne" else (
-            f"{v * 100:.2f} cm" if k == "penetration" else f"{v:.3g}{UNITS[k]}")
-        parts.append(f"{k} {value}{mark}")
-    return ", ".join(parts)
+    marks = {True: " ✓", False: " ✗", None: ""}
+    return ", ".join(f"{k} {format_value(k, v)}{marks[verdicts.get(k)]}"
+                     for k, v in quality.items())
 
 
 def verdict(quality: dict[str, float], thresholds: Thresholds) -> dict[str, Any]:

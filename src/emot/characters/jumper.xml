@@ -54,7 +54,7 @@
         <joint name="k0" axis="0 0 1" armature="0.05"/>
         <geom name="bearing" type="cylinder" size="0.07 0.015" mass="0.2" material="joint"/>
         <body name="leg_lower" pos="0 0 0.015" euler="0 0.7 0">
-          <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.2"/>
+          <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.05"/>
           <geom name="leg_lower" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                 mass="0.5" material="body"/>
           <body name="leg_upper" pos="0 0 0.33" euler="0 -1.4 0">

@@ -153,6 +153,8 @@ def quality_badges(fit: dict[str, Any]) -> str:
                      f"{mark}{html.escape(text)}<small>{html.escape(MEANING[name])}</small></li>")
     head = ("Motion quality: every judged measure passes" if q["all_passed"] else
             "Motion quality: fails " + ", ".join(k for k, v in q["passed"].items() if v is False))
+    if fit.get("success") is not None:  # the task's own test (which may also judge quality)
+        head += f" · the task's success test: {'passed' if fit['success'] else 'failed'}"
     return (f'<h2 id="quality">{html.escape(head)}</h2>'
             f'<ul class="badges">{"".join(items)}</ul>')
 
