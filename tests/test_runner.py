@@ -19,8 +19,8 @@ TINY = cfg.RunConfig(generations=4, duration=0.5, head=5, gep=GepConfig(populati
 
 def strip(log):
     """Log lines without what depends on the machine or on the process's phenotype cache."""
-    return [{k: v for k, v in line.items() if k not in ("wall_s", "cpu_s", "simulated", "cache_hits")}
-            for line in log]
+    machine = ("wall_s", "cpu_s", "simulated", "cache_hits")
+    return [{k: v for k, v in line.items() if k not in machine} for line in log]
 
 
 def test_run_folder(tmp_path):
