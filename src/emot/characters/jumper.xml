@@ -2,7 +2,9 @@
      two parts moving vertically and a head that moves right and left; four hinge joints k0..k3,
      each driven by a velocity motor with a force limit (an ODE angular motor's equivalent).
      A Luxo-style hopping lamp: strong fast motors, a wide base (0.4 m, 5 kg) that
-     resists tipping over (measured: benchmarks/RESULTS.md, "Jumper design").
+     resists tipping over (measured: benchmarks/RESULTS.md, "Jumper design"). The joints carry
+     their motors' rotor inertia (armature): the knee's keeps it from reversing within one
+     frame, which otherwise lets evolution slide the lamp by vibrating it ("Motion quality").
      Terminals are the <sensor> channels below; outputs are the <velocity> actuators, in order. -->
 <mujoco model="jumper">
   <compiler angle="radian" autolimits="true"/>
@@ -54,7 +56,7 @@
         <joint name="k0" axis="0 0 1" armature="0.05"/>
         <geom name="bearing" type="cylinder" size="0.07 0.015" mass="0.2" material="joint"/>
         <body name="leg_lower" pos="0 0 0.015" euler="0 0.7 0">
-          <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.05"/>
+          <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.2"/>
           <geom name="leg_lower" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                 mass="0.5" material="body"/>
           <body name="leg_upper" pos="0 0 0.33" euler="0 -1.4 0">

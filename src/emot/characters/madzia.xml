@@ -1,7 +1,10 @@
 <!-- Madzia (EMOT §4.2): a spider with a trunk and four legs of two segments each; every leg
      has three hinge joints (hip yaw, hip pitch, knee), 12 in all, each driven by a velocity
      motor. Motors and masses are set so that she walks rather than jumps (the paper's fix), and
-     the box is light enough for her to push it (the paper's surprise). Terminals are the
+     the box is light enough for her to push it (the paper's surprise). She starts standing,
+     feet on the floor (not dropped from 6 cm: a landing that sank 1.3 cm). The joints carry
+     their motors' rotor inertia (armature 0.1), so a leg cannot reverse within one frame:
+     without it evolution found spiders that slide by vibrating ("Motion quality"). Terminals are the
      <sensor> channels; outputs are the <velocity> actuators, in order. -->
 <mujoco model="madzia">
   <compiler angle="radian" autolimits="true"/>
@@ -14,7 +17,7 @@
   <statistic center="0.6 0 0.2" extent="2"/>
 
   <default>
-    <joint damping="0.05" armature="0.005"/>
+    <joint damping="0.05" armature="0.1"/>
     <geom friction="1.0 0.005 0.0001" condim="3" contype="1" conaffinity="1"/>
     <velocity kv="15" ctrlrange="-3 3" forcerange="-12 12"/>
     <default class="scene">
@@ -37,7 +40,7 @@
     <light name="sun" pos="0 -2 4" dir="0.2 0.4 -1" directional="true" diffuse="0.6 0.6 0.6"/>
     <geom name="floor" class="scene" type="plane" size="6 6 0.1" material="grid"/>
 
-    <body name="trunk" pos="0 0 0.34">
+    <body name="trunk" pos="0 0 0.28">
       <freejoint name="root"/>
       <geom name="trunk" type="box" size="0.2 0.2 0.05" mass="1.5" material="body"/>
       <body name="leg1_upper" pos="0.200 0.200 0">

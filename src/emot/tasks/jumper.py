@@ -2,25 +2,27 @@
 
     normalized distance = distance / initial distance
     phase = sqrt(recent generation / max number of generations)
-    style = 1                                                   if the head hit the scene
-          = 0.25 (timing + angle sum + velocity sum + smoothness)   otherwise
+    style = 1                                                  if the head hit the scene
+          = 0.2 (timing + angle sum + velocity sum + chatter + sinking)   otherwise
     evaluation = normalized distance + phase * style
 
 Every style term lies in [0, 1] (the paper's clamp). The paper leaves its words informal;
 here they mean (emot.tasks.terms, emot.quality):
 - distance: horizontal distance from the centre of the base to the target at the end;
 - timing ("do not be inactive", "a penalty for too long idleness"): the fraction of frames
-  in which the base moves slower than 5 cm/s while still farther from the target than 10 %
-  of the initial distance (standing still at the goal is not idleness);
+  in which the base moves slower than 5 cm/s while still farther from the target than 5 %
+  of the initial distance (standing still at the goal, within the success radius, is not
+  idleness; standing at 8 % is);
 - sum of angles ("initially sum of angles is equal to zero", "a neutral position at the
   simulation's end"): at the end, the mean |joint angle| (rad) plus the base's tilt (rad):
   the neutral pose is the start pose, base flat on the floor;
 - sum of velocities ("stop after achieving the goal"): the fastest joint over the last
   second, every joint including the bearing and the base's own rotation, on a log scale
   from 0.05 rad/s (0: still) to 20 rad/s (1), so that slower is better at every speed;
-- smoothness (the paper's "surprisingly natural movement", "remained stable"): chatter
-  (fast reversals per second of the worst joint, 0 at 2/s, 1 at 20/s) and the deepest
-  sinking into the floor (0 at 5 mm, 1 at 3 cm), averaged.
+- chatter and sinking (the paper's "surprisingly natural movement", "remained stable"):
+  fast reversals per second of the worst joint (log scale, 0 at 1/s, 1 at 4/s) and the
+  deepest sinking into the floor (log scale, 0 at 5 mm, 1 at 2 cm): narrow windows around
+  the success thresholds (2/s, 1 cm), where selection has to tell motions apart.
 A head collision is any frame in which the `head_hit` contact sensor (head against the
 floor or a wall) finds a contact.
 
@@ -52,7 +54,7 @@ def measure(trace: TaskTrace) -> Measures:
     return {
         "distance": terms.normalized_distance(base, trace.site_position("target")),
         "head_hits": terms.collisions(trace.sensor("head_hit")),
-        "timing": terms.idleness(base, trace.site_position("target"), trace.time),
+        "timing": terms.idleness(base, trace.site_position("target"), trace.time, near=0.05),
         "angle_sum": terms.angle_sum(trace.joint_angles()) + np.radians(quality["tilt"]),
         **quality,
     }

@@ -1,0 +1,112 @@
+"""How the Jumper's physics settings change the quality of one fixed motion.
+
+The motion: the hand-written hop of examples/hop_by_hand.py (square waves on the two leg
+joints, then a servo back to the neutral pose near the target), the controller every 0.01 s
+whatever the physics step. Each variant of the shipped jumper.xml (timestep, contact solref
+and solimp, joint armature) is simulated with plain MuJoCo and judged by emot.quality: the
+deepest sinking into the floor, chatter, where it ends. With `--controller RUN`, a run's
+evolved controller (its best.json on its own model.xml) is replayed on the same variants.
+
+Run: .venv/bin/python benchmarks/motion_physics.py [--controller RUN]
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from emot import quality
+from emot.run import controller
+from emot.sim.model import CHARACTERS
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "examples"))
+from hop_by_hand import AMPLITUDE, BIAS, OMEGA, PHASE  # noqa: E402
+
+VARIANTS = {  # name: (timestep, geom solref, geom solimp, armature of k0..k3)
+    "dt 0.01, MuJoCo's contacts, no armature (before)": (0.01, None, None, None),
+    "dt 0.01, stiffer impedance (solimp 0.99)": (0.01, None, "0.99 0.999 0.001", None),
+    "dt 0.01, underdamped contacts (solref 0.02 0.5)": (0.01, "0.02 0.5", None, None),
+    "dt 0.005, solref 0.01, no armature": (0.005, "0.01 1", None, None),
+    "dt 0.0025, solref 0.005, no armature": (0.0025, "0.005 1", None, None),
+    "dt 0.005, solref 0.01, armature 0.05/0.05/0.2/0.05": (0.005, "0.01 1", None,
+                                                            (0.05, 0.05, 0.2, 0.05)),
+    "shipped: dt 0.005, solref 0.01, armature 0.05/0.2/0.2/0.05": (0.005, "0.01 1", None,
+                                                                  (0.05, 0.2, 0.2, 0.05)),
+}
+
+
+def variant(xml: str, dt: float, solref: str | None, solimp: str | None,
+            armature: tuple[float, ...] | None) -> str:
+    xml = re.sub(r'timestep="[0-9.]+"', f'timestep="{dt}"', xml)
+    xml = re.sub(r' solref="[^"]*"', "", xml)
+    xml = re.sub(r'(<joint name="k[0-3]"[^>]*?) armature="[^"]*"', r"\1", xml)
+    extra = (f' solref="{solref}"' if solref else "") + (f' solimp="{solimp}"' if solimp else "")
+    xml = xml.replace('<geom friction="1.0 0.005 0.0001"',
+                      f'<geom{extra} friction="1.0 0.005 0.0001"', 1)
+    for k, a in enumerate(armature or ()):
+        xml = xml.replace(f'<joint name="k{k}"', f'<joint name="k{k}" armature="{a}"', 1)
+    return xml
+
+
+def hand_hop(model: mujoco.MjModel, data: mujoco.MjData) -> None:
+    t, ahead = data.time, data.sensor("target").data[0]
+    if ahead > 0.05:
+        k1 = AMPLITUDE[0] * np.sign(np.sin(OMEGA * t) + BIAS[0])
+        k2 = AMPLITUDE[1] * np.sign(np.sin(OMEGA * t + PHASE) + BIAS[1])
+    else:
+        k1, k2 = -3.0 * data.joint("k1").qpos[0], -3.0 * data.joint("k2").qpos[0]
+    data.ctrl[:] = [0.0, k1, k2, 0.0]
+
+
+def simulate(xml: str, policy) -> tuple[dict[str, float], float]:
+    """emot.quality of 20 s, frames every 0.01 s; distance to the target / start distance."""
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    mujoco.mj_forward(model, data)
+    every = max(1, round(0.01 / model.opt.timestep))
+    frames = [(0.0, data.qpos.copy(), data.qvel.copy())]
+    for step in range(round(20.0 / model.opt.timestep)):
+        if step % every == 0:
+            policy(model, data)
+        mujoco.mj_step(model, data)
+        mujoco.mj_forward(model, data)
+        if (step + 1) % every == 0:
+            frames.append((data.time, data.qpos.copy(), data.qvel.copy()))
+    t, qpos, qvel = (np.array(x) for x in zip(*frames, strict=True))
+    target = model.site("target").pos[:2]
+    dist = np.hypot(*(qpos[-1, :2] - target)) / np.hypot(*(qpos[0, :2] - target))
+    return quality.assess(model, t, qpos, qvel), float(dist)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--controller", type=Path, help="a Jumper run folder to replay as well")
+    a = p.parse_args()
+    motions = {"hand-made hop": ((CHARACTERS / "jumper.xml").read_text(), hand_hop)}
+    if a.controller:
+        content = controller.read(a.controller / "best.json")
+
+        def evolved(model, data, cache={}):  # noqa: B006 (one controller per model)
+            ctl = cache.setdefault(id(model), controller.PortableController(content, model))
+            ctl.control(data)
+
+        motions[f"evolved ({a.controller})"] = ((a.controller / "model.xml").read_text(),
+                                                evolved)
+    print(f"MuJoCo {mujoco.__version__}")
+    for name, (xml, policy) in motions.items():
+        print(f"\n{name}\n| variant | sinking | chatter | final distance | tilt |")
+        print("|---|---|---|---|---|")
+        for label, settings in VARIANTS.items():
+            q, dist = simulate(variant(xml, *settings), policy)
+            print(f"| {label} | {100 * q['penetration']:.2f} cm | {q['chatter']:.2f}/s | "
+                  f"{100 * dist:.1f} % | {q['tilt']:.1f}° |")
+
+
+if __name__ == "__main__":
+    main()
