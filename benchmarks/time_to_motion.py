@@ -61,7 +61,8 @@ def main() -> None:
     parser.add_argument("--population", type=int, default=100)
     parser.add_argument("--generations", type=int, default=50)
     parser.add_argument("--workers", type=int, default=1)
-    parser.add_argument("--root", type=Path, default=HERE / ".time-to-motion")
+    parser.add_argument("--root", type=Path, default=HERE.parent / "experiments" / "quality",
+                        help="the sweep cache (default: experiments/quality's: the same runs)")
     args = parser.parse_args()
     print(f"machine: {platform.machine()}, MuJoCo {mujoco.__version__}; Jumper, population "
           f"{args.population}, {args.generations} generations, seeds {args.seeds}")

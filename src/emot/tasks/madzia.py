@@ -2,7 +2,7 @@
 
     phase = sqrt(recent generation / max number of generations)
     style = 1                                                  if the trunk touched the floor
-          = 0.25 (pose + velocity sum + smoothness + hops)     otherwise
+          = 0.2 (pose + velocity sum + chatter + sinking + hops)    otherwise
     evaluation = normalized distance + phase * style
 
 The paper's fitness has two parts, "a measure of distance and a safety rule"; the style
@@ -16,9 +16,10 @@ strength of muscles very carefully so as to prevent it from jumping"). Each term
 - velocity sum (standing, not still walking): the fastest joint (and the trunk's rotation)
   over the last second, log scale from 0.05 rad/s (0) to 20 rad/s (1), with the trunk's
   speed (m/s) on the same scale;
-- smoothness: chatter (fast reversals per second of the worst joint, 0 at 2/s, 1 at 20/s)
-  and sinking into the floor (0 at 5 mm, 1 at 3 cm), averaged;
-- hops (walking): the share of frames with all four feet off the ground, 0 at 5 %, 1 at 50 %.
+- chatter and sinking: fast reversals per second of the worst joint (log scale, 0 at 1/s,
+  1 at 4/s) and the deepest sinking into the floor (0 at 5 mm, 1 at 2 cm), as the Jumper's;
+- hops (walking): the share of frames with all four feet off the ground (log scale, 0 at
+  2.5 %, 1 at 20 %).
 
 Success (animator-grade): the trunk over the box (within 5 % of the start distance), tilted
 at most 30°, never touching the floor, every joint slower than 0.05 rad/s and the trunk
@@ -52,13 +53,13 @@ def measure(trace: TaskTrace) -> Measures:
 
 
 def score(m: Measures, context: Context) -> np.ndarray:
-    clamp = terms.clamp
-    velocity = terms.log_scale(np.maximum(m["still"], m["root_speed"]), 0.05, 20.0)
-    smooth = 0.5 * (terms.log_scale(m["chatter"], 2.0, 20.0)
-                    + terms.log_scale(m["penetration"], 0.005, 0.03))
-    hops = clamp((m["airborne"] - 0.05) / 0.45)
+    clamp, log_scale = terms.clamp, terms.log_scale
+    velocity = log_scale(np.maximum(m["still"], m["root_speed"]), 0.05, 20.0)
+    chatter = log_scale(m["chatter"], 1.0, 4.0)
+    sinking = log_scale(m["penetration"], 0.005, 0.02)
+    hops = log_scale(m["airborne"], 0.025, 0.2)
     style = np.where(m["trunk_touches"] > 0, 1.0,
-                     0.25 * (clamp(m["tilt"] / 60.0) + velocity + smooth + hops))
+                     0.2 * (clamp(m["tilt"] / 60.0) + velocity + chatter + sinking + hops))
     return m["distance"] + context.phase * style
 
 
