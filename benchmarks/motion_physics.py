@@ -13,7 +13,6 @@ Run: .venv/bin/python benchmarks/motion_physics.py [--controller RUN]
 from __future__ import annotations
 
 import argparse
-import re
 import sys
 from pathlib import Path
 
@@ -30,7 +29,8 @@ from hop_by_hand import AMPLITUDE, BIAS, OMEGA, PHASE  # noqa: E402
 
 VARIANTS = {  # name: (timestep, geom solref, geom solimp, armature of k0..k3)
     "dt 0.01, MuJoCo's contacts, no armature (before)": (0.01, None, None, None),
-    "dt 0.01, stiffer impedance (solimp 0.99)": (0.01, None, "0.99 0.999 0.001", None),
+    "dt 0.01, stiffer impedance (solimp 0.99)": (0.01, None, "0.99 0.999 0.001 0.5 2",
+                                                 None),
     "dt 0.01, underdamped contacts (solref 0.02 0.5)": (0.01, "0.02 0.5", None, None),
     "dt 0.005, solref 0.01, no armature": (0.005, "0.01 1", None, None),
     "dt 0.0025, solref 0.005, no armature": (0.0025, "0.005 1", None, None),
@@ -41,17 +41,15 @@ VARIANTS = {  # name: (timestep, geom solref, geom solimp, armature of k0..k3)
 }
 
 
-def variant(xml: str, dt: float, solref: str | None, solimp: str | None,
-            armature: tuple[float, ...] | None) -> str:
-    xml = re.sub(r'timestep="[0-9.]+"', f'timestep="{dt}"', xml)
-    xml = re.sub(r' solref="[^"]*"', "", xml)
-    xml = re.sub(r'(<joint name="k[0-3]"[^>]*?) armature="[^"]*"', r"\1", xml)
-    extra = (f' solref="{solref}"' if solref else "") + (f' solimp="{solimp}"' if solimp else "")
-    xml = xml.replace('<geom friction="1.0 0.005 0.0001"',
-                      f'<geom{extra} friction="1.0 0.005 0.0001"', 1)
-    for k, a in enumerate(armature or ()):
-        xml = xml.replace(f'<joint name="k{k}"', f'<joint name="k{k}" armature="{a}"', 1)
-    return xml
+def variant(model: mujoco.MjModel, dt: float, solref: str | None, solimp: str | None,
+            armature: tuple[float, ...] | None) -> mujoco.MjModel:
+    """The model with these settings (all of them runtime fields: no recompiling)."""
+    model.opt.timestep = dt
+    model.geom_solref[:] = [float(v) for v in (solref or "0.02 1").split()]
+    model.geom_solimp[:] = [float(v) for v in (solimp or "0.9 0.95 0.001 0.5 2").split()]
+    for k, a in enumerate(armature or (0.005,) * 4):  # 0.005: the joints' default before
+        model.dof_armature[model.joint(f"k{k}").dofadr[0]] = a
+    return model
 
 
 def hand_hop(model: mujoco.MjModel, data: mujoco.MjData) -> None:
@@ -64,9 +62,8 @@ def hand_hop(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     data.ctrl[:] = [0.0, k1, k2, 0.0]
 
 
-def simulate(xml: str, policy) -> tuple[dict[str, float], float]:
+def simulate(model: mujoco.MjModel, policy) -> tuple[dict[str, float], float]:
     """emot.quality of 20 s, frames every 0.01 s; distance to the target / start distance."""
-    model = mujoco.MjModel.from_xml_string(xml)
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     every = max(1, round(0.01 / model.opt.timestep))
@@ -103,7 +100,8 @@ def main() -> None:
         print(f"\n{name}\n| variant | sinking | chatter | final distance | tilt |")
         print("|---|---|---|---|---|")
         for label, settings in VARIANTS.items():
-            q, dist = simulate(variant(xml, *settings), policy)
+            model = variant(mujoco.MjModel.from_xml_string(xml), *settings)
+            q, dist = simulate(model, policy)
             print(f"| {label} | {100 * q['penetration']:.2f} cm | {q['chatter']:.2f}/s | "
                   f"{100 * dist:.1f} % | {q['tilt']:.1f}° |")
 
