@@ -8,7 +8,9 @@
      <sensor> channels; outputs are the <velocity> actuators, in order. -->
 <mujoco model="madzia">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.01" integrator="implicitfast" cone="pyramidal" iterations="20"
+  <!-- 0.005 s physics steps, the controller every 2 (the paper's 0.01 s): a foot stamping at
+       0.01 s steps sank 1.1-1.9 cm in 6 of 10 runs (experiments/quality/RESULTS.md) -->
+  <option timestep="0.005" integrator="implicitfast" cone="pyramidal" iterations="20"
           ls_iterations="10"/>
   <visual>
     <global offwidth="1280" offheight="720"/>
@@ -18,7 +20,7 @@
 
   <default>
     <joint damping="0.05" armature="0.1"/>
-    <geom friction="1.0 0.005 0.0001" condim="3" contype="1" conaffinity="1"/>
+    <geom friction="1.0 0.005 0.0001" condim="3" contype="1" conaffinity="1" solref="0.01 1"/>
     <velocity kv="15" ctrlrange="-3 3" forcerange="-12 12"/>
     <default class="scene">
       <geom contype="2" conaffinity="1" rgba="0.55 0.6 0.65 1"/>

@@ -84,4 +84,4 @@ SENSES = ("leg1_yaw", "leg1_pitch", "leg1_knee", "leg2_yaw", "leg2_pitch", "leg2
 
 TASK = Task(name="madzia", character="madzia", measure=measure, score=score,
             success=success, senses=SENSES, description=__doc__.splitlines()[0],
-            quality=QUALITY)
+            frame_every=2, control_interval=2, quality=QUALITY)
