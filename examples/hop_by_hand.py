@@ -37,9 +37,13 @@ def hand_policy(character: sim_model.Character):
 
 
 def hop(duration: float = 20.0) -> tuple[sim_model.Character, Trace]:
+    from emot.tasks.jumper import TASK
+
     character = sim_model.load("jumper")
     steps = round(duration / character.model.opt.timestep)
-    trace = rollout(character, hand_policy(character), 1, steps, Recording(("sensordata",), 10))
+    # the controller every TASK.control_interval physics steps (the paper's 0.01 s)
+    trace = rollout(character, hand_policy(character), 1, steps,
+                    Recording(("sensordata",), 10), control_interval=TASK.control_interval)
     return character, trace
 
 
