@@ -199,8 +199,10 @@ class Progress:
 
     def update(self, line: dict[str, Any]) -> None:
         evals = line["simulated"] / max(line["wall_s"], 1e-9)
+        quality = line.get("best_quality", {}).get("all_passed")
         status = (f"best {line['best']:.4f} mean {line['mean'] or float('nan'):.4f} "
-                  f"{evals:.0f} sims/s flagged {line['flagged']}")
+                  f"{evals:.0f} sims/s flagged {line['flagged']} "
+                  f"success {line['best_success']} quality {'pass' if quality else 'fail'}")
         if self.bar is not None:
             self.bar.update(self.task, completed=line["generation"], status=status)
         elif not self.quiet:
