@@ -48,8 +48,8 @@ def table(task: str, summaries: list[dict[str, Any]]) -> str:
     both verdicts."""
     module = sys.modules[load_task(task).measure.__module__]
     safety = "head_hits" if task == "jumper" else "trunk_touches"
-    head = ["seed", *(c[1] for c in COLUMNS), safety.replace("_", " "), "animator-grade",
-            "old notion", "CPU"]
+    head = ["seed", *(c[1] for c in COLUMNS), "root jerk (RMS)", safety.replace("_", " "),
+            "animator-grade", "old notion", "CPU"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     new = old = 0
     for s in summaries:
@@ -57,9 +57,10 @@ def table(task: str, summaries: list[dict[str, Any]]) -> str:
         ok_new = bool(s["final"]["success"])
         ok_old = bool(module.paper_success({k: np.asarray(v) for k, v in m.items()}))
         new, old = new + ok_new, old + ok_old
+        jerk = s["final"]["quality"]["values"]["jerk"]
         cells = [str(s["config"]["seed"]), *(fmt(m[k]) for k, _, fmt in COLUMNS),
-                 f"{m[safety]:.0f}", "**yes**" if ok_new else "no", "yes" if ok_old else "no",
-                 f"{s.get('cpu_s', 0) / 60:.1f} min"]
+                 f"{jerk:.0f} m/s³", f"{m[safety]:.0f}", "**yes**" if ok_new else "no",
+                 "yes" if ok_old else "no", f"{s.get('cpu_s', 0) / 60:.1f} min"]
         lines.append("| " + " | ".join(cells) + " |")
     n = len(summaries)
     lines.append(f"\nAnimator-grade: **{new}/{n}**; old notion: {old}/{n}.")
