@@ -1,6 +1,7 @@
 """Layering rules of DESIGN.md: gep imports only numpy/numba; sim never imports gep."""
 
 import ast
+import subprocess
 import sys
 from pathlib import Path
 
@@ -22,7 +23,8 @@ def test_gep_imports_only_numpy_and_numba():
     for path in (SRC / "gep").glob("*.py"):
         for name in imports(path):
             top = name.split(".")[0]
-            ok = top in allowed or top in sys.stdlib_module_names or name.startswith("emot.gep")
+            ok = (top in allowed or top in sys.stdlib_module_names or name.startswith("emot.gep")
+                  or name == "emot.errors")
             assert ok, (path, name)
 
 
@@ -48,3 +50,50 @@ def test_no_eval_exec_or_pickle_in_the_package():
             if isinstance(node, ast.Call) and isinstance(node.func, ast.Name):
                 assert node.func.id not in ("eval", "exec"), (path, node.lineno)
         assert "pickle" not in imports(path), path
+
+
+def test_importing_the_engine_loads_no_physics():
+    """Not only the direct imports: the package root must not pull MuJoCo in either."""
+    code = ("import sys, emot.gep, emot.gep.regression, emot.errors; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('mujoco', 'sympy', 'emot') and not m.startswith(('emot.gep', 'emot.errors'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "['emot']", out
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(SRC.parent).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _top_level_imports(path: Path) -> set[str]:
+    """emot modules imported when `path` is imported (function-level imports excluded)."""
+    names = set()
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, ast.Import):
+            names.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.add(node.module)
+            names.update(f"{node.module}.{a.name}" for a in node.names)
+    return {n for n in names if n.startswith("emot")}
+
+
+def test_no_import_cycles():
+    modules = {_module_name(p): p for p in SRC.rglob("*.py")}
+    # a module imports its parent packages first anyway: those edges are no cycle
+    graph = {m: {n for n in _top_level_imports(p)
+                 if n in modules and n != m and not m.startswith(n + ".")}
+             for m, p in modules.items()}
+    done: set[str] = set()
+
+    def visit(m: str, stack: list[str]) -> None:
+        assert m not in stack, " -> ".join([*stack[stack.index(m):], m])
+        if m in done:
+            return
+        for n in sorted(graph[m]):
+            visit(n, [*stack, m])
+        done.add(m)
+
+    for m in sorted(graph):
+        visit(m, [])

@@ -7,11 +7,10 @@ import mujoco
 import numpy as np
 import pytest
 
-from emot.errors import EmotError
+from emot.errors import EmotError, UserTaskError
 from emot.gep.algorithm import GepConfig
 from emot.run import config as cfg
 from emot.run import controller, runner
-from emot.run.evaluate import UserTaskError
 from emot.sim.model import from_xml
 
 TINY = cfg.RunConfig(generations=4, duration=0.5, head=5, gep=GepConfig(population_size=10))

@@ -44,7 +44,7 @@ def test_angle_and_velocity_sums():
 
 def test_phase_is_eq_5():
     assert Context(25, 100).phase == pytest.approx(0.5)
-    assert terms.phase(50, 50) == 1.0
+    assert Context(50, 50).phase == 1.0
     assert terms.clamp(np.array([-1.0, 0.5, 3.0])).tolist() == [0.0, 0.5, 1.0]
 
 

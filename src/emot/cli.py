@@ -7,7 +7,7 @@ import os
 import sys
 
 from emot.commands import evolve_commands, export_commands, gep_commands
-from emot.run.evaluate import UserTaskError
+from emot.errors import EmotError
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -46,16 +46,24 @@ def _protect_chromosome(argv: list[str]) -> list[str]:
     return argv
 
 
+def _one_line(exc: BaseException) -> str:
+    if isinstance(exc, OSError) and exc.filename is not None and exc.strerror:
+        return f"{exc.filename}: {exc.strerror}"
+    return " ".join(str(exc).split())
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(_protect_chromosome(argv))
     try:
         return int(args.handler(args) or 0)
-    except (ValueError, OSError, UserTaskError) as exc:  # bad input: one line, no traceback
+    # Bad input (and what the file system refused) is one line and exit 2; any other
+    # exception is a bug in emot, so it keeps its traceback (exit 1) to be reported.
+    except (EmotError, OSError) as exc:
         if os.environ.get("EMOT_DEBUG"):
             raise
-        print(f"emot: error: {exc}", file=sys.stderr)
+        print(f"emot: error: {_one_line(exc)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("emot: interrupted", file=sys.stderr)

@@ -1,5 +1,13 @@
-"""The one exception type for bad input: the CLI prints its message as one line, exit 2."""
+"""Every error type emot raises for a reason outside its own code.
+
+The CLI prints these as one line and exits 2; anything else is a bug in emot and ends in a
+traceback (exit 1), so that it gets reported instead of passing for bad input.
+"""
 
 
 class EmotError(ValueError):
     """Input that cannot be used, with a message saying what is wrong and how to fix it."""
+
+
+class UserTaskError(EmotError):
+    """The user's task code failed; the message names the task and the generation."""

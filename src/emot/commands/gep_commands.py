@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from emot.errors import EmotError
 from emot.gep import export, reference
 from emot.gep.algorithm import Engine, GepConfig
 from emot.gep.genome import GenomeSpec
@@ -44,14 +45,14 @@ def _parse_at(text: str | None) -> dict[str, float] | None:
         except ValueError:
             sep = ""
         if not sep or not name.strip():
-            raise ValueError(f"--at wants NAME=VALUE pairs separated by commas, not {item!r}")
+            raise EmotError(f"--at wants NAME=VALUE pairs separated by commas, not {item!r}")
     return values
 
 
 def _inputs(spec: GenomeSpec, at: dict[str, float]) -> list[float]:
     missing = [t for t in spec.terminals if t not in at]
     if missing:
-        raise ValueError(f"--at gives no value for {', '.join(missing)}")
+        raise EmotError(f"--at gives no value for {', '.join(missing)}")
     return [at[t] for t in spec.terminals]
 
 
@@ -60,12 +61,12 @@ def express(args: argparse.Namespace) -> int:
     at = _parse_at(args.at)
     if args.head is None:
         if args.genes not in (None, 1):
-            raise ValueError("--genes needs --head; a bare K-expression is one gene")
+            raise EmotError("--genes needs --head; a bare K-expression is one gene")
         spec = spec_for_written([text], None)
         genes = parse_written(text, spec, bare=True)
     else:
         if args.head < 1:
-            raise ValueError(f"--head must be at least 1, not {args.head}")
+            raise EmotError(f"--head must be at least 1, not {args.head}")
         probe = spec_for_written([text], args.head)
         n = args.genes or infer_genes(text, args.head, probe.max_arity)
         spec = spec_for_written([text], args.head, n)
@@ -96,7 +97,7 @@ def _express_report(spec: GenomeSpec, genes: np.ndarray, at: dict[str, float] | 
     if link_name is not None:
         prim = lookup(link_name)
         if prim.arity != 2:
-            raise ValueError(f"--link must be a two-argument function, not {link_name!r}")
+            raise EmotError(f"--link must be a two-argument function, not {link_name!r}")
         linked: dict = {"expression": export.link_text(texts, prim.name),
                         "simplified": str(export.simplify(export.link_sympy(exprs, prim.name)))}
         if at is not None:
@@ -189,27 +190,27 @@ def read_cases(path: Path, target: str) -> tuple[tuple[str, ...], np.ndarray, np
     with path.open(newline="") as fh:
         rows = list(csv.reader(fh))
     if len(rows) < 2:
-        raise ValueError(f"{path}: needs a header row and at least one data row")
+        raise EmotError(f"{path}: needs a header row and at least one data row")
     header = [h.strip() for h in rows[0]]
     if target not in header:
-        raise ValueError(f"{path}: no column {target!r}; columns are {', '.join(header)}")
+        raise EmotError(f"{path}: no column {target!r}; columns are {', '.join(header)}")
     try:
         data = np.array([[float(v) for v in row] for row in rows[1:] if row], dtype=np.float64)
     except ValueError as exc:
-        raise ValueError(f"{path}: a value is not a number ({exc})") from None
+        raise EmotError(f"{path}: a value is not a number ({exc})") from None
     if data.ndim != 2 or data.shape[1] != len(header):
-        raise ValueError(f"{path}: every row must have {len(header)} values")
+        raise EmotError(f"{path}: every row must have {len(header)} values")
     k = header.index(target)
     names = tuple(h for i, h in enumerate(header) if i != k)
     if not names:
-        raise ValueError(f"{path}: besides {target!r} there is no column to use as a terminal")
+        raise EmotError(f"{path}: besides {target!r} there is no column to use as a terminal")
     return names, np.delete(data, k, axis=1), data[:, k]
 
 
 def regress(args: argparse.Namespace) -> int:
     names, cases, target = read_cases(args.data, args.target)
     if args.runs < 1 or args.generations < 0:
-        raise ValueError("--runs must be at least 1 and --generations at least 0")
+        raise EmotError("--runs must be at least 1 and --generations at least 0")
     spec = GenomeSpec(tuple(f.strip() for f in args.functions.split(",")), names,
                       head=args.head, n_genes=args.genes, n_constants=args.constants,
                       constant_range=args.constant_range,

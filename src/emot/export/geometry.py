@@ -12,6 +12,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from emot.errors import EmotError
+
 PRIMITIVES = {
     int(mujoco.mjtGeom.mjGEOM_PLANE): "plane",
     int(mujoco.mjtGeom.mjGEOM_SPHERE): "sphere",
@@ -111,7 +113,7 @@ def mesh(shape: Shape, segments: int = 24) -> tuple[np.ndarray, np.ndarray, np.n
         pos = np.array([[-sx, -sy, 0], [sx, -sy, 0], [sx, sy, 0], [-sx, sy, 0]], float)
         return pos, np.tile([0.0, 0.0, 1.0], (4, 1)), np.array([[0, 1, 2], [0, 2, 3]],
                                                                  np.uint32)
-    raise ValueError(f"no mesh for geom type {shape.kind!r}")
+    raise EmotError(f"no mesh for geom type {shape.kind!r}")
 
 
 def _box(sx: float, sy: float, sz: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

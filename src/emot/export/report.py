@@ -10,15 +10,16 @@ from __future__ import annotations
 
 import html
 import json
-import tomllib
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from emot.errors import EmotError
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory
-from emot.run import controller
+from emot.run import config as cfg
+from emot.run import controller, logfile
 
 HERE = Path(__file__).resolve().parent
 SIMPLIFY_BUDGET = 80  # sympy operations; bigger formulas are shown as they are
@@ -114,7 +115,7 @@ def _sympy_of(text: str, terminals: dict, functions: dict) -> Any:
             return {ast.Add: a + b, ast.Sub: a - b, ast.Mult: a * b}[type(node.op)]
         if isinstance(node, ast.Call):
             return functions[node.func.id](*(walk(a) for a in node.args))
-        raise ValueError(f"unexpected {ast.unparse(node)!r} in {text!r}")
+        raise EmotError(f"unexpected {ast.unparse(node)!r} in {text!r}")
 
     controller.parse_expression(text, set(functions), set(terminals))  # validates
     return walk(ast.parse(text, mode="eval").body)
@@ -162,8 +163,8 @@ def quality_badges(fit: dict[str, Any]) -> str:
 def render(run: Path, fps: float = 30.0) -> str:
     run = Path(run)
     best = controller.read(run / "best.json")
-    log = [json.loads(x) for x in (run / "log.jsonl").read_text().splitlines() if x.strip()]
-    config = tomllib.loads((run / "config.toml").read_text())
+    log = logfile.read(run / "log.jsonl")
+    config = cfg.to_dict(cfg.load(run / "config.toml"))
     traj = Trajectory.load(run)
     fit = best["fitness"]
     success = fit.get("success")

@@ -19,6 +19,7 @@ from functools import cached_property
 import numba
 import numpy as np
 
+from emot.errors import EmotError
 from emot.gep import mutation, rand, recombination, selection, transposition
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, random_population, validate
@@ -61,22 +62,22 @@ RATE_FIELDS = ("mutation", "is_transposition", "ris_transposition", "gene_transp
 def check_config(c: GepConfig) -> None:
     """Raise ValueError with one line saying what is out of range."""
     if c.population_size < 2:
-        raise ValueError(f"population size must be at least 2, not {c.population_size}")
+        raise EmotError(f"population size must be at least 2, not {c.population_size}")
     if c.selection not in SELECTIONS:
-        raise ValueError(f"selection must be one of {', '.join(SELECTIONS)}, not {c.selection!r}")
+        raise EmotError(f"selection must be one of {', '.join(SELECTIONS)}, not {c.selection!r}")
     if not 1 <= c.tournament_size <= c.population_size:
-        raise ValueError(f"tournament size {c.tournament_size} must be within "
+        raise EmotError(f"tournament size {c.tournament_size} must be within "
                          f"1..{c.population_size} (the population size)")
     if not 0 <= c.elites < c.population_size:
-        raise ValueError(f"elites must be within 0..{c.population_size - 1}, not {c.elites}")
+        raise EmotError(f"elites must be within 0..{c.population_size - 1}, not {c.elites}")
     for name in RATE_FIELDS:
         value = getattr(c, name)
         if not 0.0 <= value <= 1.0:
-            raise ValueError(f"rate {name} = {value} is outside [0, 1]")
+            raise EmotError(f"rate {name} = {value} is outside [0, 1]")
     if not c.transposition_lengths or min(c.transposition_lengths) < 1:
-        raise ValueError("transposition lengths must be positive integers, e.g. 1,2,3")
+        raise EmotError("transposition lengths must be positive integers, e.g. 1,2,3")
     if not c.tuning_scale >= 0:
-        raise ValueError(f"tuning scale must be non-negative, not {c.tuning_scale}")
+        raise EmotError(f"tuning scale must be non-negative, not {c.tuning_scale}")
 
 
 @dataclass(frozen=True)
@@ -155,7 +156,7 @@ class Engine:
 def _checked_fitness(standardized: np.ndarray, size: int) -> np.ndarray:
     std = np.asarray(standardized, dtype=np.float64)
     if std.shape != (size,):
-        raise ValueError(f"fitness has shape {std.shape}, expected ({size},)")
+        raise EmotError(f"fitness has shape {std.shape}, expected ({size},)")
     finite = np.isfinite(std)
     return std if finite.all() else np.where(finite, std, np.inf)
 

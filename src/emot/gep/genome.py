@@ -13,6 +13,7 @@ from functools import cached_property
 
 import numpy as np
 
+from emot.errors import EmotError
 from emot.gep.primitives import Primitive, resolve
 
 SYMBOL_DTYPE = np.int16
@@ -106,22 +107,22 @@ class GenomeSpec:
 
 def _check_spec(spec: GenomeSpec) -> None:
     if spec.head < 1:
-        raise ValueError(f"head length must be at least 1, not {spec.head}")
+        raise EmotError(f"head length must be at least 1, not {spec.head}")
     if spec.n_genes < 1:
-        raise ValueError(f"the number of genes must be at least 1, not {spec.n_genes}")
+        raise EmotError(f"the number of genes must be at least 1, not {spec.n_genes}")
     if spec.n_terminals < 1:
-        raise ValueError("there are no terminals; give at least one variable or constants")
+        raise EmotError("there are no terminals; give at least one variable or constants")
     if len(set(spec.terminals)) != len(spec.terminals):
-        raise ValueError(f"terminal names must be distinct: {list(spec.terminals)}")
+        raise EmotError(f"terminal names must be distinct: {list(spec.terminals)}")
     if CONSTANT_MARKER in spec.terminals:
-        raise ValueError("'?' is the constant marker and cannot name a terminal")
+        raise EmotError("'?' is the constant marker and cannot name a terminal")
     if spec.n_constants < 0:
-        raise ValueError(f"the number of constants cannot be negative ({spec.n_constants})")
+        raise EmotError(f"the number of constants cannot be negative ({spec.n_constants})")
     lo, hi = spec.constant_range
     if not lo <= hi:
-        raise ValueError(f"constant range {lo}..{hi} is empty; write it as LOW,HIGH")
+        raise EmotError(f"constant range {lo}..{hi} is empty; write it as LOW,HIGH")
     if spec.function_probability is not None and not 0.0 <= spec.function_probability <= 1.0:
-        raise ValueError("function_probability must be within [0, 1]")
+        raise EmotError("function_probability must be within [0, 1]")
 
 
 @dataclass(frozen=True)
@@ -167,7 +168,7 @@ def random_constants(rng: np.random.Generator, spec: GenomeSpec, shape: tuple) -
 def random_population(rng: np.random.Generator, spec: GenomeSpec, size: int) -> Population:
     """A random population of `size` valid chromosomes."""
     if size < 1:
-        raise ValueError(f"population size must be at least 1, not {size}")
+        raise EmotError(f"population size must be at least 1, not {size}")
     g = spec.n_genes
     head = random_head_symbols(rng, spec, (size, g, spec.head))
     tail = random_tail_symbols(rng, spec, (size, g, spec.tail))
@@ -188,17 +189,17 @@ def validate(spec: GenomeSpec, population: Population) -> None:
     for name, shape in expected.items():
         actual = getattr(population, name).shape
         if actual != shape:
-            raise ValueError(f"{name} has shape {actual}, expected {shape}")
+            raise EmotError(f"{name} has shape {actual}, expected {shape}")
     genes = population.genes
     if genes.min(initial=0) < 0 or genes.max(initial=0) >= spec.n_symbols:
-        raise ValueError(f"a symbol is outside 0..{spec.n_symbols - 1}")
+        raise EmotError(f"a symbol is outside 0..{spec.n_symbols - 1}")
     tail = genes[:, :, spec.head:]
     if tail.size and tail.min() < spec.n_functions:
-        raise ValueError("a function stands in a tail; tails hold terminals only")
+        raise EmotError("a function stands in a tail; tails hold terminals only")
     dc = population.dc
     if dc.size and (dc.min() < 0 or dc.max() >= spec.n_constants):
-        raise ValueError(f"a Dc symbol is outside 0..{spec.n_constants - 1}")
+        raise EmotError(f"a Dc symbol is outside 0..{spec.n_constants - 1}")
     lo, hi = spec.constant_range
     c = population.constants
     if c.size and (not np.all(np.isfinite(c)) or c.min() < lo or c.max() > hi):
-        raise ValueError(f"a constant lies outside the range {lo}..{hi}")
+        raise EmotError(f"a constant lies outside the range {lo}..{hi}")

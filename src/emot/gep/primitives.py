@@ -14,9 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-# Thresholds of the protected functions. Written into every controller file.
-DIV_EPSILON = 1e-9
-EXP_LIMIT = 50.0
+from emot.errors import EmotError
 
 
 def _add(x: float, y: float) -> float:
@@ -165,7 +163,6 @@ def _checked(table: tuple[Primitive, ...]) -> tuple[Primitive, ...]:
 PRIMITIVES: tuple[Primitive, ...] = _checked(_TABLE)
 BY_NAME: dict[str, Primitive] = {p.name: p for p in _TABLE}
 BY_CHAR: dict[str, Primitive] = {p.char: p for p in _TABLE if p.char}
-MAX_ARITY = 3
 
 
 def lookup(name: str) -> Primitive:
@@ -175,14 +172,14 @@ def lookup(name: str) -> Primitive:
     if name in BY_CHAR:
         return BY_CHAR[name]
     known = ", ".join(p.name for p in _TABLE)
-    raise ValueError(f"unknown function {name!r}; known functions: {known}")
+    raise EmotError(f"unknown function {name!r}; known functions: {known}")
 
 
 def resolve(names: tuple[str, ...] | list[str]) -> tuple[Primitive, ...]:
     """Primitives for a function set given by names; rejects duplicates."""
     prims = tuple(lookup(n.strip()) for n in names)
     if len({p.name for p in prims}) != len(prims):
-        raise ValueError(f"function set {list(names)} names a function twice")
+        raise EmotError(f"function set {list(names)} names a function twice")
     if not prims:
-        raise ValueError("the function set is empty; give at least one function")
+        raise EmotError("the function set is empty; give at least one function")
     return prims

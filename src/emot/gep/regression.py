@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from emot.errors import EmotError
 from emot.gep.algorithm import Engine
 from emot.gep.evaluate import _cases, _link, evaluate_cases, link
 from emot.gep.fitness import _ferreira, ferreira_fitness
@@ -37,11 +38,11 @@ class RegressionProblem:
         cases = np.atleast_2d(np.asarray(self.cases, dtype=np.float64))
         target = np.asarray(self.target, dtype=np.float64).reshape(-1)
         if cases.shape[0] != target.shape[0]:
-            raise ValueError(f"{cases.shape[0]} fitness cases but {target.shape[0]} targets")
+            raise EmotError(f"{cases.shape[0]} fitness cases but {target.shape[0]} targets")
         if lookup(self.link).arity != 2:
-            raise ValueError(f"the linking function must take two arguments: {self.link!r}")
+            raise EmotError(f"the linking function must take two arguments: {self.link!r}")
         if not self.selection_range > 0 or not self.precision >= 0:
-            raise ValueError("selection range must be positive and precision non-negative")
+            raise EmotError("selection range must be positive and precision non-negative")
         object.__setattr__(self, "cases", cases)
         object.__setattr__(self, "target", target)
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from emot.errors import EmotError
 from emot.gep import rand
 
 
@@ -56,7 +57,7 @@ def tournament(rng: np.random.Generator, weights: np.ndarray, n: int, size: int)
     """Indices of `n` winners of tournaments of `size` contestants each."""
     m = weights.shape[0]
     if not 1 <= size <= m:
-        raise ValueError(f"tournament size {size} must be within 1..{m} (the population)")
+        raise EmotError(f"tournament size {size} must be within 1..{m} (the population)")
     return tournament_kernel(rand.seed_from(rng), np.asarray(weights, np.float64), n, size)
 
 

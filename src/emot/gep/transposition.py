@@ -160,12 +160,6 @@ def move_gene_first(arrays: Sequence[np.ndarray], gene: int) -> list[np.ndarray]
     return [a[order] for a in arrays]
 
 
-def insert_dc_is(dc: np.ndarray, gene: int, start: int, length: int, bond: int) -> np.ndarray:
-    out = np.ascontiguousarray(dc).copy()
-    dc_is_inplace(out, gene, start, length, bond)
-    return out
-
-
 def transpose_is(rng: np.random.Generator, spec: GenomeSpec, pop: Population, rate: float,
                  lengths: Sequence[int]) -> Population:
     """IS transposition of the chosen chromosomes."""

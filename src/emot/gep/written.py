@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from emot.errors import EmotError
 from emot.gep.genome import SYMBOL_DTYPE, GenomeSpec
 from emot.gep.primitives import BY_CHAR, PRIMITIVES
 
@@ -19,10 +20,10 @@ def _function_chars() -> str:
 
 def _check_chars(text: str) -> None:
     if not text:
-        raise ValueError("the chromosome is empty")
+        raise EmotError("the chromosome is empty")
     for k, ch in enumerate(text):
         if ch not in BY_CHAR and not ("a" <= ch <= "z"):
-            raise ValueError(f"unknown symbol {ch!r} at position {k}; functions are "
+            raise EmotError(f"unknown symbol {ch!r} at position {k}; functions are "
                              f"{_function_chars()}, terminals are lowercase letters")
 
 
@@ -49,14 +50,14 @@ def parse_written(text: str, spec: GenomeSpec, bare: bool = False) -> np.ndarray
         index[t] = spec.n_functions + i
     missing = sorted({c for c in text if c not in index})
     if missing:
-        raise ValueError(f"symbols {''.join(missing)} are not in the alphabet {names}")
+        raise EmotError(f"symbols {''.join(missing)} are not in the alphabet {names}")
     symbols = np.array([index[c] for c in text], dtype=SYMBOL_DTYPE)
     if bare:
         _check_complete(spec, symbols, text)
         return symbols.reshape(1, -1)
     expected = spec.n_genes * spec.gene_length
     if symbols.size != expected:
-        raise ValueError(
+        raise EmotError(
             f"the chromosome has {symbols.size} symbols; with head {spec.head} "
             f"(tail {spec.tail}) and {spec.n_genes} gene(s) it must have {expected}")
     genes = symbols.reshape(spec.n_genes, spec.gene_length)
@@ -65,7 +66,7 @@ def parse_written(text: str, spec: GenomeSpec, bare: bool = False) -> np.ndarray
     if bad.size:
         g, k = (int(v) for v in bad[0])
         ch = text[g * spec.gene_length + spec.head + k]
-        raise ValueError(f"function {ch!r} stands in the tail of gene {g} (position "
+        raise EmotError(f"function {ch!r} stands in the tail of gene {g} (position "
                          f"{spec.head + k}); tails hold terminals only")
     return genes
 
@@ -75,7 +76,7 @@ def _check_complete(spec: GenomeSpec, symbols: np.ndarray, text: str) -> None:
     needed, i = 1, 0
     while i < needed:
         if i >= symbols.size:
-            raise ValueError(f"the K-expression {text!r} is incomplete: its tree needs "
+            raise EmotError(f"the K-expression {text!r} is incomplete: its tree needs "
                              f"{needed} symbols but it has {symbols.size}")
         needed += int(arities[symbols[i]])
         i += 1
@@ -85,7 +86,7 @@ def to_written(spec: GenomeSpec, genes: np.ndarray) -> str:
     """The written form of symbols `[G, L]` (functions need a character, terminals one letter)."""
     chars = [p.char for p in spec.primitives] + list(spec.terminals)
     if any(c is None or len(c) != 1 for c in chars):
-        raise ValueError("this alphabet has symbols without a one-character form")
+        raise EmotError("this alphabet has symbols without a one-character form")
     return "".join(chars[int(s)] for s in np.asarray(genes).reshape(-1))
 
 
@@ -93,7 +94,7 @@ def infer_genes(text: str, spec_head: int, max_arity: int) -> int:
     """The number of genes a written chromosome of this head length holds."""
     gene_length = spec_head + spec_head * (max_arity - 1) + 1
     if len(text) % gene_length:
-        raise ValueError(f"the chromosome has {len(text)} symbols, not a multiple of the gene "
+        raise EmotError(f"the chromosome has {len(text)} symbols, not a multiple of the gene "
                          f"length {gene_length} (head {spec_head}, tail "
                          f"{gene_length - spec_head}); check --head")
     return len(text) // gene_length

@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from emot.errors import EmotError, UserTaskError
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.karva import Programs, compile_population, expressed_key
 from emot.run import native
@@ -115,7 +116,7 @@ class Evaluator:
 
     def __post_init__(self) -> None:
         if self.spec.n_genes != self.character.model.nu:
-            raise ValueError(f"{self.spec.n_genes} genes for {self.character.model.nu} "
+            raise EmotError(f"{self.spec.n_genes} genes for {self.character.model.nu} "
                              "actuators: one gene drives one actuator")
 
     def evaluate(self, population: Population, context: Context) -> Evaluation:
@@ -168,7 +169,3 @@ class Evaluator:
                 rows = slice(i * n_scen, (i + 1) * n_scen)
                 cache[keys[offset + i]] = ({n: v[rows].copy() for n, v in measures.items()},
                                            status[rows].copy())
-
-
-class UserTaskError(RuntimeError):
-    """The user's task code failed; the message names the task and the generation."""

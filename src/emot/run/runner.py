@@ -26,7 +26,7 @@ from emot.errors import EmotError
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population
-from emot.run import checkpoint, controller
+from emot.run import checkpoint, controller, logfile
 from emot.run import config as cfg
 from emot.run.evaluate import Evaluation, Evaluator, Simulation, simulate
 from emot.sim.model import Character, from_xml, load
@@ -154,8 +154,7 @@ def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
 def _restore_log(folder: Path, ck: checkpoint.Checkpoint) -> None:
     """Keep the log lines the checkpoint covers (a kill may leave one more or one fewer)."""
     path = folder / "log.jsonl"
-    lines = [json.loads(x) for x in path.read_text().splitlines() if x.strip()] \
-        if path.exists() else []
+    lines = logfile.read(path)
     kept = [x for x in lines if x["generation"] < ck.state.generation]
     if ck.last_log is not None and (not kept or kept[-1]["generation"] < ck.state.generation):
         kept.append(ck.last_log)
@@ -274,7 +273,7 @@ def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
         run.sim.control_interval, run.duration, fitness, run.sim.frame_every)
     controller.write(run.folder / "best.json", content)
     write_trajectory(run, trace)
-    log = [json.loads(x) for x in (run.folder / "log.jsonl").read_text().splitlines()]
+    log = logfile.read(run.folder / "log.jsonl")
     return RunResult(run.folder, content, log)
 
 
@@ -292,5 +291,5 @@ def load_run(folder: Path) -> RunResult:
     """A finished run's best controller and log."""
     folder = Path(folder)
     best = controller.read(folder / "best.json")
-    log = [json.loads(x) for x in (folder / "log.jsonl").read_text().splitlines() if x]
+    log = logfile.read(folder / "log.jsonl")
     return RunResult(folder, best, log)

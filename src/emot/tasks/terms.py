@@ -19,11 +19,6 @@ def clamp(x: np.ndarray, lo: float = 0.0, hi: float = 1.0) -> np.ndarray:
     return np.clip(x, lo, hi)
 
 
-def phase(generation: int, max_generations: int) -> float:
-    """EMOT eq. (5): sqrt(p / P), the weight of style as evolution goes on."""
-    return float(np.sqrt(generation / max_generations))
-
-
 def distance(a: np.ndarray, b: np.ndarray, horizontal: bool = True) -> np.ndarray:
     """Euclidean distance over the last axis (x, y only when `horizontal`)."""
     d = np.asarray(a) - np.asarray(b)
