@@ -10,7 +10,7 @@ nothing else, is the floor of any closed loop stepped from Python (a thread-pool
 physics step instead of one per rollout). Runs alternate, 3 of each; the figures are ratios
 of the medians.
 
-The native closed loop (controllers inside MuJoCo's threads, `emot.run.native`: what runs
+The native closed loop (controllers inside MuJoCo's threads, `emot.run.program_loop`: what runs
 use) is timed beside them and must record the same sensordata as the Python loop.
 
 Run: .venv/bin/python benchmarks/rollout_overhead.py [--population 100] [--steps 2000]
@@ -30,7 +30,7 @@ from mujoco.batch import Batch
 from emot.gep.evaluate import evaluate_each
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
-from emot.run import native
+from emot.run import program_loop
 from emot.sim import model as sim_model
 from emot.sim.rollout import Recording, default_threads, rollout
 
@@ -46,10 +46,10 @@ def closed_loop(character, programs, n, steps, threads):
 
 
 def native_loop(character, programs, n, steps, threads):
-    """The same closed loop with the controllers inside MuJoCo's threads (emot.run.native),
+    """The same closed loop with the controllers inside MuJoCo's threads (emot.run.program_loop),
     what every run uses."""
     start = time.perf_counter()
-    trace = native.rollout_programs(character, programs, steps, Recording(("sensordata",)),
+    trace = program_loop.rollout_programs(character, programs, steps, Recording(("sensordata",)),
                                     nthread=threads)
     return time.perf_counter() - start, trace
 

@@ -1,7 +1,7 @@
 """Scaling of the closed-loop evaluation: time vs population size and vs simulated duration.
 
 Random GEP controllers (the paper's functions, head 10) on the Jumper through the native
-closed loop (emot.run.native, what runs use), all cores. Each row prints seconds and
+closed loop (emot.run.program_loop, what runs use), all cores. Each row prints seconds and
 microseconds per simulation-step; linear scaling means that figure stays flat.
 
 Run: .venv/bin/python benchmarks/scaling.py [--populations 10,100,500,2000] [--durations 2,5,10,20]
@@ -18,7 +18,7 @@ import numpy as np
 
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
-from emot.run import native
+from emot.run import program_loop
 from emot.sim import model as sim_model
 from emot.sim.rollout import Recording, default_threads
 
@@ -27,7 +27,7 @@ def timed(character, spec, population: int, steps: int) -> float:
     programs = compile_population(spec, random_population(np.random.default_rng(population),
                                                           spec, population))
     start = time.perf_counter()
-    native.rollout_programs(character, programs, steps, Recording(("sensordata",)))
+    program_loop.rollout_programs(character, programs, steps, Recording(("sensordata",)))
     return time.perf_counter() - start
 
 

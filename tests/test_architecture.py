@@ -24,7 +24,7 @@ def test_gep_imports_only_numpy_and_numba():
         for name in imports(path):
             top = name.split(".")[0]
             ok = (top in allowed or top in sys.stdlib_module_names or name.startswith("emot.gep")
-                  or name == "emot.errors")
+                  or name in ("emot.errors", "emot._numba_cache"))
             assert ok, (path, name)
 
 
@@ -56,7 +56,8 @@ def test_importing_the_engine_loads_no_physics():
     """Not only the direct imports: the package root must not pull MuJoCo in either."""
     code = ("import sys, emot.gep, emot.gep.regression, emot.errors; "
             "print(sorted(m for m in sys.modules if m.split('.')[0] in "
-            "('mujoco', 'sympy', 'emot') and not m.startswith(('emot.gep', 'emot.errors'))))")
+            "('mujoco', 'sympy', 'emot') and not m.startswith(('emot.gep', 'emot.errors', "
+            "'emot._numba_cache'))))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip()
     assert out == "['emot']", out

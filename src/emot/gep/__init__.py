@@ -1,8 +1,8 @@
 """The GEP engine: numpy (+ numba for the kernels) only; no physics, no I/O, no global state."""
 
-from emot.gep import _numba_cache
+from emot._numba_cache import configure
 
-_numba_cache.configure()  # before any kernel is defined
+configure()  # before any kernel is defined
 
 # ruff: noqa: E402
 

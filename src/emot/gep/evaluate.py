@@ -13,7 +13,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from emot.gep.karva import Programs
+from emot.gep.karva import CONSTANT, VARIABLE, Programs
 from emot.gep.primitives import BY_NAME
 
 _ADD = numba.njit(BY_NAME["add"].scalar)
@@ -73,24 +73,28 @@ def apply(op, a, b, c):
 
 
 @numba.njit(cache=True)
+def eval_one(op, arg, value, size, x, buf):
+    """One gene's program (level order, `size` nodes) on inputs `x`; `buf` holds at least
+    size + 3 floats. Children follow their parent, so the last node is computed first."""
+    for i in range(size - 1, -1, -1):
+        k = op[i]
+        if k == VARIABLE:
+            buf[i] = x[arg[i]]
+        elif k == CONSTANT:
+            buf[i] = value[i]
+        else:
+            c = arg[i]
+            buf[i] = apply(k, buf[c], buf[c + 1], buf[c + 2])
+    return buf[0]
+
+
+@numba.njit(cache=True)
 def _each(op, arg, value, size, inputs, out):
     n_pop, n_genes, length = op.shape
     buf = np.empty(length + 3)
     for p in range(n_pop):
-        x = inputs[p]
         for g in range(n_genes):
-            o = op[p, g]
-            a = arg[p, g]
-            for i in range(size[p, g] - 1, -1, -1):
-                k = o[i]
-                if k == -1:
-                    buf[i] = x[a[i]]
-                elif k == -2:
-                    buf[i] = value[p, g, i]
-                else:
-                    c = a[i]
-                    buf[i] = apply(k, buf[c], buf[c + 1], buf[c + 2])
-            out[p, g] = buf[0]
+            out[p, g] = eval_one(op[p, g], arg[p, g], value[p, g], size[p, g], inputs[p], buf)
 
 
 @numba.njit(cache=True)
@@ -104,10 +108,10 @@ def _cases(op, arg, value, size, cases, out):
             a = arg[p, g]
             for i in range(size[p, g] - 1, -1, -1):
                 k = o[i]
-                if k == -1:
+                if k == VARIABLE:
                     for j in range(n_cases):
                         buf[i, j] = cases[j, a[i]]
-                elif k == -2:
+                elif k == CONSTANT:
                     for j in range(n_cases):
                         buf[i, j] = value[p, g, i]
                 else:

@@ -61,13 +61,13 @@ def _compile(genes, dc, constants, arities, opcodes, n_functions, constant_symbo
                     arg[p, g, i] = next_free
                     next_free += arities[s]
                 elif s == constant_symbol:
-                    op[p, g, i] = -2
+                    op[p, g, i] = CONSTANT
                     arg[p, g, i] = 0
                     # The n-th '?' of the ORF, in level order, takes the constant at Dc[n].
                     value[p, g, i] = constants[p, g, dc[p, g, n_const]]
                     n_const += 1
                 else:
-                    op[p, g, i] = -1
+                    op[p, g, i] = VARIABLE
                     arg[p, g, i] = s - n_functions
                 i += 1
             size[p, g] = next_free

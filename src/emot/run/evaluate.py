@@ -16,7 +16,7 @@ import numpy as np
 from emot.errors import EmotError, UserTaskError
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.karva import Programs, compile_population, expressed_key
-from emot.run import native
+from emot.run import program_loop
 from emot.sim.model import Character
 from emot.sim.rollout import Recording, Trace
 from emot.tasks.base import Context, Task, TaskTrace, check_fitness, check_measures
@@ -52,7 +52,7 @@ def simulate(character: Character, task: Task, programs: Programs, sim: Simulati
              fields: tuple[str, ...] | None = None) -> Trace:
     """Every individual of `programs` in every scenario of the task (individual-major).
 
-    The controllers run inside MuJoCo's threads (emot.run.native) when the recording allows;
+    The controllers run inside MuJoCo's threads (emot.run.program_loop) when the recording allows;
     `sim.native=False` (or other recorded fields) takes the Python loop: the same Trace."""
     n_scen = len(task.scenarios)
     batch_programs = take_programs(programs, np.repeat(np.arange(programs.shape[0]), n_scen))
@@ -70,8 +70,8 @@ def simulate(character: Character, task: Task, programs: Programs, sim: Simulati
     args = (character, batch_programs, sim.n_steps, recording, sim.control_interval,
             sim.threads or None, setup if sites else None)
     if sim.native:
-        return native.rollout_programs(*args)
-    return native.rollout_python(*args)
+        return program_loop.rollout_programs(*args)
+    return program_loop.rollout_python(*args)
 
 
 def measure_programs(character: Character, task: Task, programs: Programs, sim: Simulation,

@@ -13,7 +13,6 @@ that step on (its remaining frames repeat its last one); the others go on.
 
 from __future__ import annotations
 
-import contextlib
 import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -22,6 +21,7 @@ import mujoco
 import numpy as np
 from mujoco.batch import Batch
 
+from emot.sim.hooks import mujoco_warnings_as_data
 from emot.sim.kernels import (
     NONFINITE_OUTPUT,
     NONFINITE_STATE,
@@ -94,19 +94,6 @@ def rollout(character: Character, policy: Policy, n_sim: int, n_steps: int,
             if (step + 1) % recording.every == 0:
                 loop.record((step + 1) // recording.every)
         return loop.trace()
-
-
-@contextlib.contextmanager
-def mujoco_warnings_as_data():
-    """MuJoCo prints each warning (e.g. "Nan, Inf or huge value in QACC") to stderr; during a
-    rollout they are data instead (the per-simulation counters flag the individual), so its
-    handler is replaced by one that keeps quiet, and restored afterwards."""
-    previous = mujoco.get_mju_user_warning()
-    mujoco.set_mju_user_warning(lambda message: None)
-    try:
-        yield
-    finally:
-        mujoco.set_mju_user_warning(previous)
 
 
 class _Loop:

@@ -1,4 +1,5 @@
-"""Controllers inside MuJoCo's threads (emot.run.native) against the Python loop, bit for bit."""
+"""The compiled closed loop (emot.sim.closed_loop + emot.run.program_loop) against the Python
+loop, bit for bit; the MjData layout it reads; the process-wide hooks it swaps."""
 
 from __future__ import annotations
 
@@ -10,8 +11,9 @@ import pytest
 
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
-from emot.run import native
+from emot.run import program_loop as native
 from emot.run.evaluate import Simulation, simulate
+from emot.sim import closed_loop, hooks, layout
 from emot.sim.model import load
 from emot.sim.rollout import Recording
 from emot.tasks.base import Scenario
@@ -41,13 +43,13 @@ def assert_same(a, b) -> None:
 def reruns(monkeypatch):
     """Simulations the native path handed back to the Python loop."""
     seen: list[int] = []
-    python = native._python
+    python = closed_loop.python_loop
 
-    def spy(character, programs, rows, *args):
+    def spy(character, policy, rows, *args):
         seen.append(rows.size)
-        return python(character, programs, rows, *args)
+        return python(character, policy, rows, *args)
 
-    monkeypatch.setattr(native, "_python", spy)
+    monkeypatch.setattr(closed_loop, "python_loop", spy)
     return seen
 
 
@@ -57,9 +59,9 @@ def test_native_equals_the_python_loop(name, interval, every, reruns):
     character = load(name)
     programs = programs_for(character, 40, seed=5)
     recording = Recording(ALL.fields, every)
-    assert native.available(character, recording)
+    assert closed_loop.available(character, recording)
     fast = native.rollout_programs(character, programs, 300, recording, interval, 2)
-    assert reruns == []  # nothing fell back: the native loop did it all
+    assert reruns == []  # nothing fell back: the compiled loop did it all
     plain = native.rollout_python(character, programs, 300, recording, interval, 2)
     assert_same(fast, plain)
     assert mujoco.get_mjcb_control() is None  # the callback is removed afterwards
@@ -101,7 +103,7 @@ def test_other_recorded_fields_take_the_python_loop(reruns):
     character = load("jumper")
     programs = programs_for(character, 6, seed=4)
     recording = Recording(("ctrl", "qpos"), 1)
-    assert not native.available(character, recording)
+    assert not closed_loop.available(character, recording)
     fast = native.rollout_programs(character, programs, 50, recording)
     assert_same(fast, native.rollout_python(character, programs, 50, recording))
 
@@ -130,3 +132,37 @@ def test_a_seeded_generation_has_the_same_fitness_on_both_paths():
         assert all(np.array_equal(a.measures[k], b.measures[k]) for k in a.measures)
         state = engine.tell(rng, state, a.fitness)
     assert a.cache_hits > 0  # the second generation reused simulations
+
+
+@pytest.mark.parametrize("name", ["jumper", "madzia"])
+def test_the_layout_finds_every_field_the_loop_reads(name):
+    data = mujoco.MjData(load(name).model)
+    for field in layout.POINTER_FIELDS:
+        assert layout.field_pointer(data, field) == getattr(data, field).ctypes.data, field
+
+
+def test_hooks_are_restored_when_rollouts_run_in_threads():
+    """Two jobs of one threaded worker: the warning handler and the control callback must
+    both be what they were before, whatever the interleaving."""
+    import threading
+
+    def handler(message):
+        return None
+
+    character = load("jumper")
+    programs = programs_for(character, 8, seed=6)
+    mujoco.set_mju_user_warning(handler)
+    try:
+        jobs = [threading.Thread(target=f, args=(character, programs, 60)) for f in
+                (native.rollout_programs, native.rollout_python) * 3]
+        for job in jobs:
+            job.start()
+        for job in jobs:
+            job.join()
+        assert mujoco.get_mju_user_warning() is handler
+        assert mujoco.get_mjcb_control() is None
+        with hooks.mujoco_warnings_as_data():
+            assert mujoco.get_mju_user_warning() is not handler
+        assert mujoco.get_mju_user_warning() is handler
+    finally:
+        mujoco.set_mju_user_warning(None)
