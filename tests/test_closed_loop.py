@@ -12,7 +12,7 @@ import pytest
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
 from emot.run import program_loop as native
-from emot.run.evaluate import Simulation, simulate
+from emot.run.measure import Simulation, simulate
 from emot.sim import closed_loop, hooks, layout
 from emot.sim.model import load
 from emot.sim.rollout import Recording

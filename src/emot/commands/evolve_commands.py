@@ -83,13 +83,15 @@ def evolve(args: argparse.Namespace) -> int:
         config = cfg.replace(config, threads=max(1, default_threads() // args.workers))
     name = Path(config.task).stem
     out = args.out or Path("runs") / f"{name}-seed{config.seed}"
-    with Progress(config.generations, args.quiet) as progress, _executor(args) as executor:
+    with Progress(config.generations, args.quiet) as progress, \
+            _executor(args) as (executor, workers):
         try:
             if args.resume:
-                result = runner.resume(out, hooks=(progress.update,), executor=executor)
+                result = runner.resume(out, hooks=(progress.update,), executor=executor,
+                                       workers=workers)
             else:
                 result = runner.evolve(config, out, force=args.force, hooks=(progress.update,),
-                                       executor=executor)
+                                       executor=executor, workers=workers)
         except KeyboardInterrupt:
             return _interrupted(out)
     summary(result)
@@ -102,9 +104,10 @@ def resume(args: argparse.Namespace) -> int:
     if (args.run / "best.json").exists():
         raise EmotError(f"{args.run} is finished (best.json exists); nothing to resume")
     with Progress(config.generations if config else 0, args.quiet) as progress, \
-            _executor(args) as executor:
+            _executor(args) as (executor, workers):
         try:
-            result = runner.resume(args.run, hooks=(progress.update,), executor=executor)
+            result = runner.resume(args.run, hooks=(progress.update,), executor=executor,
+                                   workers=workers)
         except KeyboardInterrupt:
             return _interrupted(args.run)
     summary(result)
@@ -124,9 +127,10 @@ def write_artifacts(folder: Path, args: argparse.Namespace) -> None:
 
 @contextlib.contextmanager
 def _executor(args: argparse.Namespace):
-    """A Dask client's executor for --dask ADDRESS or --workers N, else None (local)."""
+    """(A Dask client's executor, its number of workers) for --dask ADDRESS or --workers N,
+    else (None, 0): local."""
     if not args.dask and not args.workers:
-        yield None
+        yield None, 0
         return
     if args.dask and args.workers:
         raise EmotError("give --dask ADDRESS or --workers N, not both")
@@ -149,7 +153,8 @@ def _executor(args: argparse.Namespace):
             client = stack.enter_context(Client(address, timeout="10s"))
         except (OSError, TimeoutError) as exc:
             raise EmotError(f"cannot reach the Dask scheduler at {address}: {exc}") from None
-        yield client.get_executor()
+        # the workers there now: each generation is cut into that many chunks
+        yield client.get_executor(), args.workers or max(1, len(client.nthreads()))
 
 
 def _interrupted(folder: Path) -> int:

@@ -9,6 +9,7 @@ identical to a local evaluation, whatever the chunking.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from dataclasses import dataclass
 from typing import Any
@@ -16,8 +17,9 @@ from typing import Any
 import numpy as np
 
 from emot.gep.karva import Programs
-from emot.run.evaluate import Simulation, measure_programs
+from emot.run.measure import Simulation, measure_programs
 from emot.sim.model import Character, from_xml
+from emot.sim.rollout import default_threads
 from emot.tasks.base import Task
 from emot.tasks.loader import load_task
 
@@ -53,25 +55,18 @@ def run_job(job: Job) -> tuple[dict[str, np.ndarray], np.ndarray, dict[int, str]
                             job.generation)
 
 
-def _workers(executor: Any) -> int:
-    client = getattr(executor, "_client", None)  # Dask's ClientExecutor
-    if client is not None:
-        return max(1, len(client.scheduler_info().get("workers", {})))
-    return max(1, getattr(executor, "_max_workers", 1))
-
-
-def measure_remote(evaluator, programs: Programs, generation: int):
-    """Chunks of `programs` measured on the evaluator's executor: (results, offsets)."""
+def measure_remote(executor: Any, job: Job, programs: Programs, workers: int = 0
+                   ) -> tuple[list, list[int]]:
+    """`programs` measured on `executor` in `workers` chunks (0: this machine's cores), each
+    a copy of `job` with its rows: (results, the first row of each chunk)."""
     n = programs.shape[0]
-    chunks = np.array_split(np.arange(n), min(n, _workers(evaluator.executor)))
-    task = evaluator.task_ref or evaluator.task
+    chunks = np.array_split(np.arange(n), min(n, workers or default_threads()))
     jobs, offsets = [], []
     for idx in chunks:
         if idx.size == 0:
             continue
-        jobs.append(Job(evaluator.character.xml, task, evaluator.task.senses, evaluator.sim,
-                        programs.op[idx], programs.arg[idx], programs.value[idx],
-                        programs.size[idx], generation))
+        jobs.append(dataclasses.replace(job, op=programs.op[idx], arg=programs.arg[idx],
+                                        value=programs.value[idx], size=programs.size[idx]))
         offsets.append(int(idx[0]))
-    futures = [evaluator.executor.submit(run_job, job) for job in jobs]
+    futures = [executor.submit(run_job, j) for j in jobs]
     return [f.result() for f in futures], offsets

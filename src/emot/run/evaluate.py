@@ -3,7 +3,8 @@
 The phenotype cache: GEP offspring often express exactly the programs of an individual
 already simulated (non-coding regions, clones, the elite). Physics is deterministic and every
 simulation starts from the same state, so such an individual's measures are known; they are
-reused and only the score (which may depend on the generation) is recomputed.
+reused and only the score (which may depend on the generation) is recomputed. This is the
+coordinator's side; simulating and measuring (`emot.run.measure`) runs here or on workers.
 """
 
 from __future__ import annotations
@@ -16,21 +17,10 @@ import numpy as np
 from emot.errors import EmotError, UserTaskError
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.karva import Programs, compile_population, expressed_key
-from emot.run import program_loop
+from emot.run.distributed import Job, measure_remote
+from emot.run.measure import Simulation, measure_programs, take_programs
 from emot.sim.model import Character
-from emot.sim.rollout import Recording, Trace
-from emot.tasks.base import Context, Task, TaskTrace, check_fitness, check_measures
-
-
-@dataclass(frozen=True)
-class Simulation:
-    """How to simulate: steps, frames, threads, control interval."""
-
-    n_steps: int
-    frame_every: int
-    control_interval: int = 1
-    threads: int = 0
-    native: bool = True  # controllers inside MuJoCo's threads (same result, faster)
+from emot.tasks.base import Context, Task, check_fitness
 
 
 @dataclass
@@ -41,63 +31,6 @@ class Evaluation:
     simulated: int  # individuals simulated this generation
     cache_hits: int
     warnings: dict[str, int] = field(default_factory=dict)  # MuJoCo warning -> simulations
-
-
-def take_programs(programs: Programs, index: np.ndarray) -> Programs:
-    return Programs(programs.op[index], programs.arg[index], programs.value[index],
-                    programs.size[index])
-
-
-def simulate(character: Character, task: Task, programs: Programs, sim: Simulation,
-             fields: tuple[str, ...] | None = None) -> Trace:
-    """Every individual of `programs` in every scenario of the task (individual-major).
-
-    The controllers run inside MuJoCo's threads (emot.run.program_loop) when the recording allows;
-    `sim.native=False` (or other recorded fields) takes the Python loop: the same Trace."""
-    n_scen = len(task.scenarios)
-    batch_programs = take_programs(programs, np.repeat(np.arange(programs.shape[0]), n_scen))
-    sites = {}
-    for name in {n for s in task.scenarios for n in s.site_pos}:
-        base = np.array(character.model.site(name).pos)
-        pos = np.array([s.site_pos.get(name, base) for s in task.scenarios], np.float64)
-        sites[name] = np.tile(pos, (programs.shape[0], 1))  # one row per simulation
-
-    def setup(batch, rows: np.ndarray) -> None:
-        for name, pos in sites.items():
-            batch.site(name).pos = pos[rows]
-
-    recording = Recording(tuple(fields or task.record), sim.frame_every)
-    args = (character, batch_programs, sim.n_steps, recording, sim.control_interval,
-            sim.threads or None, setup if sites else None)
-    if sim.native:
-        return program_loop.rollout_programs(*args)
-    return program_loop.rollout_python(*args)
-
-
-def measure_programs(character: Character, task: Task, programs: Programs, sim: Simulation,
-                     generation: int) -> tuple[dict[str, np.ndarray], np.ndarray, dict[int, str]]:
-    """Simulate `programs` in every scenario and measure: (measures, status, warnings), one
-    row per simulation. The same function runs locally and on Dask workers.
-
-    `measure` sees one individual (its scenarios) at a time: numpy's reductions can differ
-    in the last bit with an array's shape, so measuring the whole batch at once would make a
-    value depend on which other individuals shared the batch (the cache, the chunking).
-    """
-    n_scen = len(task.scenarios)
-    trace = simulate(character, task, programs, sim)
-    parts = []
-    for i in range(programs.shape[0]):
-        rows = slice(i * n_scen, (i + 1) * n_scen)
-        one = Trace(trace.time, {k: v[rows] for k, v in trace.data.items()},
-                    trace.status[rows], trace.failed_step[rows])
-        try:
-            raw = task.measure(TaskTrace(character, one, task.scenarios, 1))
-        except Exception as exc:
-            raise UserTaskError(f"task {task.name!r}, generation {generation}: measure() "
-                                f"raised {type(exc).__name__}: {exc}") from exc
-        parts.append(check_measures(task, raw, n_scen, generation))
-    measures = {k: np.concatenate([p[k] for p in parts]) for k in parts[0]}
-    return measures, trace.status, trace.warnings
 
 
 @dataclass
@@ -113,6 +46,7 @@ class Evaluator:
     cache: dict[bytes, tuple[dict[str, np.ndarray], np.ndarray]] = field(default_factory=dict)
     executor: Any = None  # a concurrent.futures.Executor
     task_ref: str = ""  # how workers find the task: a packaged name or a file path
+    workers: int = 0  # chunks per generation on the executor (0: this machine's cores)
 
     def __post_init__(self) -> None:
         if self.spec.n_genes != self.character.model.nu:
@@ -150,6 +84,12 @@ class Evaluator:
                           status.reshape(-1, n_scen), len(new), population.size - len(new),
                           self._last_warnings)
 
+    def _job_template(self, generation: int) -> Job:
+        """What every worker needs besides its chunk of programs."""
+        empty = np.zeros(0)
+        return Job(self.character.xml, self.task_ref or self.task, self.task.senses, self.sim,
+                   empty, empty, empty, empty, generation)
+
     def _simulate(self, programs: Programs, keys: list[bytes], cache: dict,
                   generation: int) -> None:
         n_scen = len(self.task.scenarios)
@@ -158,9 +98,8 @@ class Evaluator:
                                         generation)]
             offsets = [0]
         else:
-            from emot.run.distributed import measure_remote
-
-            results, offsets = measure_remote(self, programs, generation)
+            results, offsets = measure_remote(self.executor, self._job_template(generation),
+                                              programs, self.workers)
         for (measures, status, warnings), offset in zip(results, offsets, strict=True):
             for text in warnings.values():
                 for name in text.split(", "):

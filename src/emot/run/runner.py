@@ -28,7 +28,8 @@ from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population
 from emot.run import checkpoint, controller, logfile
 from emot.run import config as cfg
-from emot.run.evaluate import Evaluation, Evaluator, Simulation, simulate
+from emot.run.evaluate import Evaluation, Evaluator
+from emot.run.measure import Simulation, simulate
 from emot.sim.model import Character, from_xml, load
 from emot.sim.rollout import Trace
 from emot.tasks.base import Context, Task
@@ -49,12 +50,14 @@ class Run:
     engine: Engine
     sim: Simulation
     executor: Any = None  # a concurrent.futures.Executor for the simulations (e.g. Dask)
+    workers: int = 0  # the executor's workers: chunks per generation (0: this machine's cores)
     task_given: bool = False  # the task came as an object, not as config.task
     evaluator: Evaluator = field(init=False)
 
     def __post_init__(self) -> None:
         self.evaluator = Evaluator(self.task, self.character, self.engine.spec, self.sim,
                                    self.config.cache, executor=self.executor,
+                                   workers=self.workers,
                                    task_ref="" if self.task_given else self.config.task)
 
     @property
@@ -75,7 +78,7 @@ class RunResult:
 
 
 def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
-          task: Task | None = None, executor: Any = None) -> Run:
+          task: Task | None = None, executor: Any = None, workers: int = 0) -> Run:
     given = task is not None
     task = task or load_task(config.task)
     if xml is None:
@@ -92,7 +95,8 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
         raise EmotError(f"duration {duration} s is shorter than one timestep")
     sim = Simulation(n_steps, config.frame_every or task.frame_every,
                      config.control_interval or task.control_interval, config.threads)
-    return Run(folder, config, task, character, Engine(spec, config.gep), sim, executor, given)
+    return Run(folder, config, task, character, Engine(spec, config.gep), sim, executor,
+               workers, given)
 
 
 def prepare_folder(folder: Path, force: bool) -> None:
@@ -114,13 +118,14 @@ def prepare_folder(folder: Path, force: bool) -> None:
 
 
 def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
-           hooks: tuple[Hook, ...] = (), task: Task | None = None, executor: Any = None
-           ) -> RunResult:
+           hooks: tuple[Hook, ...] = (), task: Task | None = None, executor: Any = None,
+           workers: int = 0) -> RunResult:
     """Start a run in `folder` and evolve to the end (`task` overrides `config.task`;
-    `executor` runs the simulations, e.g. on Dask workers)."""
+    `executor` runs the simulations, e.g. on Dask workers, in `workers` chunks a
+    generation)."""
     folder = Path(folder)
     # fail on bad input before touching the folder
-    run = build(folder, config, task=task, executor=executor)
+    run = build(folder, config, task=task, executor=executor, workers=workers)
     prepare_folder(folder, force)
     (folder / "config.toml").write_text(cfg.dumps(config))
     (folder / "model.xml").write_text(run.character.xml)
@@ -133,13 +138,13 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
 
 
 def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
-           executor: Any = None) -> RunResult:
+           executor: Any = None, workers: int = 0) -> RunResult:
     """Continue a run from its last checkpoint (pass `task` if it was given as an object)."""
     folder = Path(folder)
     if not (folder / "config.toml").exists():
         raise EmotError(f"{folder} is not a run folder (no config.toml)")
     config = cfg.load(folder / "config.toml")
-    run = build(folder, config, (folder / "model.xml").read_text(), task, executor)
+    run = build(folder, config, (folder / "model.xml").read_text(), task, executor, workers)
     ck = checkpoint.read(folder / "checkpoint")
     if ck.state.population.genes.shape[1:] != (run.engine.spec.n_genes,
                                                run.engine.spec.gene_length):
