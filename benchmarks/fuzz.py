@@ -13,8 +13,8 @@ import time
 import numpy as np
 
 from emot.gep.genome import GenomeSpec, random_population
-from emot.run.evaluate import Evaluator
 from emot.run.measure import Simulation
+from emot.run.phenotypes import Evaluator
 from emot.sim.model import load
 from emot.sim.rollout import STATUS_NAMES
 from emot.tasks.base import Context

@@ -20,7 +20,7 @@ import mujoco
 import numpy as np
 
 from emot import quality
-from emot.run import controller
+from emot.export import controller
 from emot.sim.model import CHARACTERS
 
 ROOT = Path(__file__).resolve().parents[1]

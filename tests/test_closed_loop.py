@@ -112,7 +112,7 @@ def test_a_seeded_generation_has_the_same_fitness_on_both_paths():
     """#7: the optimized path (native loop + phenotype cache) and the plain one (Python loop,
     no cache) judge two seeded generations identically."""
     from emot.gep.algorithm import Engine, GepConfig
-    from emot.run.evaluate import Evaluator
+    from emot.run.phenotypes import Evaluator
     from emot.tasks.base import Context
 
     task = load_task("jumper")

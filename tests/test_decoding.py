@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 
-from emot.gep import export, reference
+from emot.gep import formula, reference
 from emot.gep.genome import Population
 from emot.gep.karva import compile_population, orf_length
-from emot.gep.written import parse_written, spec_for_written
+from emot.gep.notation import parse_written, spec_for_written
 
 
 def decode(text, head=None, genes=1):
@@ -15,12 +15,12 @@ def decode(text, head=None, genes=1):
 
 
 def simplified(spec, gene):
-    return str(export.simplify(export.gene_sympy(spec, gene)))
+    return str(formula.simplify(formula.gene_sympy(spec, gene)))
 
 
 def test_chromosome_1_is_sqrt_of_product():
     spec, genes = decode("Q*+-abcd")
-    assert export.gene_text(spec, genes[0]) == "sqrt((a + b) * (c - d))"
+    assert formula.gene_text(spec, genes[0]) == "sqrt((a + b) * (c - d))"
     a, b, c, d = 3.0, 5.0, 7.0, 2.0
     value = reference.evaluate_gene(spec, list(genes[0]), [a, b, c, d])
     assert value == pytest.approx(np.sqrt((a + b) * (c - d)))
@@ -30,7 +30,7 @@ def test_chromosome_2_orf_ends_at_position_10():
     spec, genes = decode("+Q-/b*aaQbaabaabbaaab", head=10)
     assert spec.tail == 11 and spec.gene_length == 21
     assert orf_length(genes[0], spec.arities) == 11  # positions 0..10
-    assert export.gene_text(spec, genes[0]) == "sqrt(div(a, a)) + (b - sqrt(a) * b)"
+    assert formula.gene_text(spec, genes[0]) == "sqrt(div(a, a)) + (b - sqrt(a) * b)"
     a, b = 2.0, 3.0
     value = reference.evaluate_gene(spec, list(genes[0]), [a, b])
     assert value == pytest.approx(np.sqrt(a / a) + (b - np.sqrt(a) * b))
@@ -38,7 +38,7 @@ def test_chromosome_2_orf_ends_at_position_10():
 
 def test_chromosome_3_three_genes():
     spec, genes = decode("-b*babbab*Qb+abbba-*Qabbaba", head=4, genes=3)
-    texts = [export.gene_text(spec, g) for g in genes]
+    texts = [formula.gene_text(spec, g) for g in genes]
     assert texts == ["b - b * a", "sqrt(a + b) * b", "a * b - sqrt(b)"]
     assert simplified(spec, genes[0]) == "b*(1 - a)"
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 from hypothesis import given, settings
 
-from emot.gep import export, primitives, reference
+from emot.gep import formula, primitives, reference
 from strategies import spec_and_population
 
 NAMESPACE = {p.name: p.scalar for p in primitives.PRIMITIVES}
@@ -18,7 +18,7 @@ def test_text_is_exact(case):
     x = np.random.default_rng(seed).normal(0, 2, len(spec.terminals))
     env = dict(NAMESPACE, **dict(zip(spec.terminals, x, strict=False)))
     for g in range(spec.n_genes):
-        text = export.gene_text(spec, pop.genes[0, g], pop.dc[0, g], pop.constants[0, g])
+        text = formula.gene_text(spec, pop.genes[0, g], pop.dc[0, g], pop.constants[0, g])
         expected = reference.evaluate_gene(spec, list(pop.genes[0, g]), list(x),
                                            list(pop.dc[0, g]), list(pop.constants[0, g]))
         got = eval(text, {"__builtins__": {}}, env)  # test only: checks the text's meaning
@@ -26,18 +26,18 @@ def test_text_is_exact(case):
 
 
 def test_precedence_keeps_evaluation_order():
-    from emot.gep.written import parse_written, spec_for_written
+    from emot.gep.notation import parse_written, spec_for_written
 
     spec = spec_for_written(["+a+bc"], None)
     gene = parse_written("+a+bc", spec, bare=True)[0]
-    assert export.gene_text(spec, gene) == "a + (b + c)"
+    assert formula.gene_text(spec, gene) == "a + (b + c)"
     spec = spec_for_written(["-+abc"], None)
-    assert export.gene_text(spec, parse_written("-+abc", spec, bare=True)[0]) == "b + c - a"
+    assert formula.gene_text(spec, parse_written("-+abc", spec, bare=True)[0]) == "b + c - a"
 
 
 def test_latex_and_simplify():
-    from emot.gep.written import parse_written, spec_for_written
+    from emot.gep.notation import parse_written, spec_for_written
 
     spec = spec_for_written(["Q*+-abcd"], None)
-    expr = export.gene_sympy(spec, parse_written("Q*+-abcd", spec, bare=True)[0])
-    assert "sqrt" in export.to_latex(expr)
+    expr = formula.gene_sympy(spec, parse_written("Q*+-abcd", spec, bare=True)[0])
+    assert "sqrt" in formula.to_latex(expr)

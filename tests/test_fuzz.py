@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from emot.gep.genome import GenomeSpec, random_population
-from emot.run.evaluate import Evaluator
 from emot.run.measure import Simulation
+from emot.run.phenotypes import Evaluator
 from emot.sim.model import load
 from emot.tasks.base import Context
 from emot.tasks.loader import load_task

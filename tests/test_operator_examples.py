@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from emot.gep.genome import Population
+from emot.gep.notation import parse_written, spec_for_written, to_written
 from emot.gep.recombination import cross_flat, exchange_gene, recombine_at
 from emot.gep.transposition import insert_is, insert_ris, move_gene_first
-from emot.gep.written import parse_written, spec_for_written, to_written
 
 
 def setup(texts, gene_length, head):

@@ -8,10 +8,12 @@ import numpy as np
 import pytest
 
 from emot.errors import EmotError, UserTaskError
+from emot.export import controller
 from emot.gep.algorithm import GepConfig
 from emot.run import config as cfg
-from emot.run import controller, runner
+from emot.run import runner
 from emot.sim.model import from_xml
+from emot.sim.plain_loop import plain_loop
 
 TINY = cfg.RunConfig(generations=4, duration=0.5, head=5, gep=GepConfig(population_size=10))
 
@@ -80,19 +82,10 @@ def test_portable_controller_replays_the_trajectory(tmp_path):
     model = mujoco.MjModel.from_xml_path(str(folder / "model.xml"))  # the file only
     content = controller.read(folder / "best.json")
     ctl = controller.PortableController(content, model)
-    data = mujoco.MjData(model)
-    mujoco.mj_resetData(model, data)
-    mujoco.mj_forward(model, data)
-    qpos = [data.qpos.copy()]
     assert content["control_interval"] == 2 and content["frame_every"] == 2  # the Jumper's
-    for step in range(round(content["duration"] / content["timestep"])):
-        if step % content["control_interval"] == 0:
-            ctl.control(data)
-        mujoco.mj_step(model, data)
-        mujoco.mj_forward(model, data)
-        if (step + 1) % content["frame_every"] == 0:
-            qpos.append(data.qpos.copy())
-    assert np.array_equal(np.array(qpos), np.load(folder / "trajectory.npz")["qpos"])
+    frames = plain_loop(model, ctl.control, round(content["duration"] / content["timestep"]),
+                        ("qpos",), content["frame_every"], content["control_interval"])
+    assert np.array_equal(frames["qpos"], np.load(folder / "trajectory.npz")["qpos"])
 
 
 def test_existing_folder_is_refused_and_kept(tmp_path):
@@ -120,6 +113,28 @@ def test_expressions_are_parsed_not_executed():
         controller.parse_expression("b + 1", {"add"}, {"a"})
     f = controller.parse_expression("div(a, 2.0) - -x[1]", {"div"}, {"a", "x[1]"})
     assert f({"a": 3.0, "x[1]": 1.0}) == 2.5
+    with pytest.raises(EmotError, match="not allowed"):  # a call with the wrong arity
+        controller.parse_expression("div(a)", {"div"}, {"a"})
+
+
+def test_one_walker_gives_the_replay_and_the_report_the_same_function():
+    """The report's sympy form and the replay's closure come from the same walk: they agree
+    on both sides of IfNeg (away from protected division's guard, which sympy writes as plain
+    division: issue 18)."""
+    import sympy as sp
+
+    from emot.export.report import _sympy_of
+    from emot.gep.primitives import BY_NAME
+
+    text = "ifneg(a - x[1], div(a, x[1] - 2.0), a * -x[1]) + div(1.5, a)"
+    names = {"ifneg", "div"}
+    closure = controller.parse_expression(text, names, {"a", "x[1]"})
+    symbols = {n: sp.Symbol(n, real=True) for n in ("a", "x[1]")}
+    functions = {n: (lambda p: lambda *args: p.sympy(sp, *args))(BY_NAME[n]) for n in names}
+    expr = _sympy_of(text, symbols, functions)
+    for a, x in [(0.2, 3.0), (3.0, -1.0), (-2.5, 2.5), (1.0, 1.0), (0.7, 5.0)]:
+        value = float(expr.subs({symbols["a"]: a, symbols["x[1]"]: x}))
+        assert value == pytest.approx(closure({"a": a, "x[1]": x}), rel=1e-12), (a, x)
 
 
 USER_TASK = '''

@@ -10,7 +10,7 @@ from emot.gep.evaluate import evaluate_each
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
 from emot.sim import model as sim_model
-from emot.sim.replay import plain_rollout
+from emot.sim.plain_loop import plain_loop, policy_control
 from emot.sim.rollout import NONFINITE_OUTPUT, OK, UNSTABLE, Recording, rollout
 
 FUNCTIONS = ("add", "sub", "mul", "div", "ifneg")
@@ -73,7 +73,8 @@ def test_batch_equals_plain_loop_driven_by_the_reference(jumper):
                                                      list(pop.dc[i, g]),
                                                      list(pop.constants[i, g]))
                              for g in range(spec.n_genes)])
-        plain = plain_rollout(jumper, policy, 150, ("qpos", "qvel", "sensordata"))
+        plain = plain_loop(jumper.model, policy_control(jumper, policy), 150,
+                           ("qpos", "qvel", "sensordata"))
         if trace.status[i] == OK:
             for f in ("qpos", "qvel", "sensordata"):
                 assert np.array_equal(plain[f], trace[f][i]), (i, f)

@@ -12,12 +12,12 @@ from pathlib import Path
 import numpy as np
 
 from emot.errors import EmotError
-from emot.gep import export, reference
+from emot.gep import formula, reference
 from emot.gep.algorithm import Engine, GepConfig
 from emot.gep.genome import GenomeSpec
+from emot.gep.notation import infer_genes, parse_written, spec_for_written
 from emot.gep.primitives import lookup
 from emot.gep.regression import RegressionProblem, run_regression
-from emot.gep.written import infer_genes, parse_written, spec_for_written
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
@@ -84,11 +84,11 @@ def _express_report(spec: GenomeSpec, genes: np.ndarray, at: dict[str, float] | 
     chars = [p.char for p in spec.primitives] + list(spec.terminals)
     out_genes, texts, exprs, values = [], [], [], []
     for gene in genes:
-        orf = "".join(chars[s] for s in export.orf_symbols(spec, gene))
-        texts.append(export.gene_text_precedence(spec, gene))
-        exprs.append(export.gene_sympy(spec, gene))
+        orf = "".join(chars[s] for s in formula.orf_symbols(spec, gene))
+        texts.append(formula.gene_text_precedence(spec, gene))
+        exprs.append(formula.gene_sympy(spec, gene))
         entry = {"orf": orf, "expression": texts[-1][0],
-                 "simplified": str(export.simplify(exprs[-1]))}
+                 "simplified": str(formula.simplify(exprs[-1]))}
         if at is not None:
             values.append(reference.evaluate_gene(spec, list(gene), _inputs(spec, at)))
             entry["value"] = values[-1]
@@ -98,8 +98,8 @@ def _express_report(spec: GenomeSpec, genes: np.ndarray, at: dict[str, float] | 
         prim = lookup(link_name)
         if prim.arity != 2:
             raise EmotError(f"--link must be a two-argument function, not {link_name!r}")
-        linked: dict = {"expression": export.link_text(texts, prim.name),
-                        "simplified": str(export.simplify(export.link_sympy(exprs, prim.name)))}
+        linked: dict = {"expression": formula.link_text(texts, prim.name),
+                        "simplified": str(formula.simplify(formula.link_sympy(exprs, prim.name)))}
         if at is not None:
             acc = values[0]
             for v in values[1:]:
@@ -247,7 +247,7 @@ def regression_runs(engine: Engine, problem: RegressionProblem, generations: int
     wins = [r.success_generation for r in results if r.success_generation is not None]
     best = max(results, key=lambda r: r.best_fitness)
     spec = engine.spec
-    texts = [export.gene_text_precedence(spec, best.best.genes[0, g], best.best.dc[0, g],
+    texts = [formula.gene_text_precedence(spec, best.best.genes[0, g], best.best.dc[0, g],
                                          best.best.constants[0, g])
              for g in range(spec.n_genes)]
     return {
@@ -255,7 +255,7 @@ def regression_runs(engine: Engine, problem: RegressionProblem, generations: int
         "successes": len(wins),
         "success_rate": len(wins) / runs,
         "median_success_generation": statistics.median(wins) if wins else None,
-        "best_expression": export.link_text(texts, problem.link),
+        "best_expression": formula.link_text(texts, problem.link),
         "best_fitness": best.best_fitness,
         "max_fitness": problem.max_fitness,
         "evaluations_per_second": sum(r.evaluations for r in results) / elapsed,

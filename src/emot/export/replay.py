@@ -12,7 +12,8 @@ import mujoco
 import numpy as np
 
 from emot.errors import EmotError
-from emot.run import controller
+from emot.export import controller
+from emot.sim.plain_loop import plain_loop
 
 
 def simulate(run: Path) -> dict[str, np.ndarray]:
@@ -25,27 +26,9 @@ def simulate(run: Path) -> dict[str, np.ndarray]:
     except ValueError as exc:
         raise EmotError(f"{run / content['model']}: {' '.join(str(exc).split())}") from None
     ctl = controller.PortableController(content, model)
-    data = mujoco.MjData(model)
-    mujoco.mj_resetData(model, data)
-    mujoco.mj_forward(model, data)
-    fields = ("qpos", "qvel", "xpos", "xquat", "sensordata")
-    frames = {f: [getattr(data, f).copy()] for f in fields}
-    times = [data.time]
-    steps = round(content["duration"] / content["timestep"])
-    interval = int(content["control_interval"])
-    every = int(content.get("frame_every", 1))
-    for step in range(steps):
-        if step % interval == 0:
-            ctl.control(data)
-        mujoco.mj_step(model, data)
-        mujoco.mj_forward(model, data)
-        if (step + 1) % every == 0:
-            for f in fields:
-                frames[f].append(getattr(data, f).copy())
-            times.append(data.time)
-    out = {f: np.array(v) for f, v in frames.items()}
-    out["time"] = np.array(times)
-    return out
+    return plain_loop(model, ctl.control, round(content["duration"] / content["timestep"]),
+                      ("qpos", "qvel", "xpos", "xquat", "sensordata"),
+                      int(content.get("frame_every", 1)), int(content["control_interval"]))
 
 
 def replay(run: Path) -> bool:

@@ -15,11 +15,11 @@ from typing import Any
 
 import numpy as np
 
-from emot.errors import EmotError
+from emot.export import controller
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory
 from emot.run import config as cfg
-from emot.run import controller, logfile
+from emot.run import logfile
 
 HERE = Path(__file__).resolve().parent
 SIMPLIFY_BUDGET = 80  # sympy operations; bigger formulas are shown as they are
@@ -98,27 +98,15 @@ def formulas(best: dict[str, Any]) -> list[dict[str, str]]:
 
 
 def _sympy_of(text: str, terminals: dict, functions: dict) -> Any:
-    """The expression as sympy, built by walking its syntax tree (nothing is executed)."""
-    import ast
-
+    """The expression as sympy, through the controller grammar's one walker."""
     import sympy as sp
 
-    def walk(node: ast.AST) -> Any:
-        if isinstance(node, ast.Constant):
-            return sp.Float(node.value)
-        if isinstance(node, ast.Name | ast.Subscript):
-            return terminals[ast.unparse(node)]
-        if isinstance(node, ast.UnaryOp):
-            return -walk(node.operand)
-        if isinstance(node, ast.BinOp):
-            a, b = walk(node.left), walk(node.right)
-            return {ast.Add: a + b, ast.Sub: a - b, ast.Mult: a * b}[type(node.op)]
-        if isinstance(node, ast.Call):
-            return functions[node.func.id](*(walk(a) for a in node.args))
-        raise EmotError(f"unexpected {ast.unparse(node)!r} in {text!r}")
-
-    controller.parse_expression(text, set(functions), set(terminals))  # validates
-    return walk(ast.parse(text, mode="eval").body)
+    ops = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b}
+    algebra = controller.Algebra(constant=sp.Float, terminal=terminals.__getitem__,
+                                 negate=lambda a: -a,
+                                 binary=lambda op, a, b: ops[op](a, b),
+                                 call=lambda name, args: functions[name](*args))
+    return controller.walk(text, set(functions), set(terminals), algebra)
 
 
 def _table(rows: list[tuple[str, str]]) -> str:

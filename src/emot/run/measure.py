@@ -1,7 +1,7 @@
 """The worker side of a generation: simulate programs in every scenario and measure them.
 
 The same functions run in this process and on Dask workers (`emot.run.distributed`); the
-coordinator side (the phenotype cache, the score) is `emot.run.evaluate`.
+coordinator side (the phenotype cache, the score) is `emot.run.phenotypes`.
 """
 
 from __future__ import annotations

@@ -23,13 +23,14 @@ import numpy as np
 
 from emot import quality
 from emot.errors import EmotError
+from emot.export import controller
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population
-from emot.run import checkpoint, controller, logfile
+from emot.run import checkpoint, logfile
 from emot.run import config as cfg
-from emot.run.evaluate import Evaluation, Evaluator
 from emot.run.measure import Simulation, simulate
+from emot.run.phenotypes import Evaluation, Evaluator
 from emot.sim.model import Character, from_xml, load
 from emot.sim.rollout import Trace
 from emot.tasks.base import Context, Task

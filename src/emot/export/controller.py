@@ -13,14 +13,15 @@ import ast
 import inspect
 import json
 from collections.abc import Callable
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 import mujoco
 import numpy as np
 
 from emot.errors import EmotError
-from emot.gep import export
+from emot.gep import formula
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.primitives import BY_NAME
 from emot.sim.model import Character
@@ -56,7 +57,7 @@ def controller_dict(spec: GenomeSpec, character: Character, individual: Populati
             "symbols": [names[int(s)] for s in gene],
             "dc": [int(v) for v in dc],
             "constants": [float(v) for v in consts],
-            "expression": export.gene_text(spec, gene, dc, consts),
+            "expression": formula.gene_text(spec, gene, dc, consts),
         })
     terminals = {c.name: ({"kind": "time"} if c.kind == "time" else
                           {"kind": "sensor", "sensor": c.sensor, "index": c.index})
@@ -87,46 +88,76 @@ def read(path: Path) -> dict[str, Any]:
     return content
 
 
-Expr = Callable[[dict[str, float]], float]
+T = TypeVar("T")
 
 
-def parse_expression(text: str, functions: set[str], terminals: set[str]) -> Expr:
-    """A safe evaluator of a controller expression: only + - *, unary -, numbers, terminal
-    names (`name` or `name[i]`) and calls of the listed functions."""
+@dataclass(frozen=True)
+class Algebra(Generic[T]):
+    """What a controller expression means: one value per kind of node. The walker below is
+    the only reader of the grammar; floats (replay) and sympy (the report) are two tables."""
+
+    constant: Callable[[float], T]
+    terminal: Callable[[str], T]
+    negate: Callable[[T], T]
+    binary: Callable[[str, T, T], T]  # "+", "-" or "*"
+    call: Callable[[str, list[T]], T]  # a listed function on its arguments
+
+
+_BINARY = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}
+
+
+def walk(text: str, functions: set[str], terminals: set[str], algebra: Algebra[T]) -> T:
+    """An expression of the controller grammar in `algebra`: only + - *, unary -, numbers,
+    terminal names (`name` or `name[i]`) and calls of the listed functions with their
+    arity. Nothing is executed."""
     try:
         tree = ast.parse(text, mode="eval").body
     except SyntaxError as exc:
         raise EmotError(f"expression {text!r} is not valid: {exc.msg}") from None
-    return _node(tree, functions, terminals, text)
+
+    def node(n: ast.AST) -> T:
+        if (isinstance(n, ast.Constant) and isinstance(n.value, int | float)
+                and not isinstance(n.value, bool)):
+            return algebra.constant(float(n.value))
+        if isinstance(n, ast.Name | ast.Subscript):
+            name = ast.unparse(n)
+            if name not in terminals:
+                raise EmotError(f"expression {text!r} reads {name!r}, which is not a terminal")
+            return algebra.terminal(name)
+        if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub):
+            return algebra.negate(node(n.operand))
+        if isinstance(n, ast.BinOp) and type(n.op) in _BINARY:
+            return algebra.binary(_BINARY[type(n.op)], node(n.left), node(n.right))
+        if (isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
+                and n.func.id in functions and not n.keywords
+                and len(n.args) == BY_NAME[n.func.id].arity):
+            return algebra.call(n.func.id, [node(a) for a in n.args])
+        raise EmotError(f"expression {text!r}: {ast.unparse(n)!r} is not allowed")
+
+    return node(tree)
 
 
-_BINARY = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b,
-           ast.Mult: lambda a, b: a * b}
+Expr = Callable[[dict[str, float]], float]
+_FLOAT_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b}
 
 
-def _node(node: ast.AST, functions: set[str], terminals: set[str], text: str) -> Expr:
-    if isinstance(node, ast.Constant) and isinstance(node.value, int | float):
-        value = float(node.value)
-        return lambda env: value
-    if isinstance(node, ast.Name | ast.Subscript):
-        name = ast.unparse(node)
-        if name not in terminals:
-            raise EmotError(f"expression {text!r} reads {name!r}, which is not a terminal")
-        return lambda env: env[name]
-    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
-        inner = _node(node.operand, functions, terminals, text)
-        return lambda env: -inner(env)
-    if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
-        op = _BINARY[type(node.op)]
-        left = _node(node.left, functions, terminals, text)
-        right = _node(node.right, functions, terminals, text)
-        return lambda env: op(left(env), right(env))
-    if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name)
-            and node.func.id in functions and not node.keywords):
-        fn = BY_NAME[node.func.id].scalar
-        args = [_node(a, functions, terminals, text) for a in node.args]
-        return lambda env: fn(*(a(env) for a in args))
-    raise EmotError(f"expression {text!r}: {ast.unparse(node)!r} is not allowed")
+def _call(name: str, args: list[Expr]) -> Expr:
+    fn = BY_NAME[name].scalar
+    return lambda env: fn(*(a(env) for a in args))
+
+
+# floats, through each primitive's scalar definition: an expression becomes a closure
+CLOSURES: Algebra[Expr] = Algebra(
+    constant=lambda v: lambda env: v,
+    terminal=lambda name: lambda env: env[name],
+    negate=lambda f: lambda env: -f(env),
+    binary=lambda op, f, g: (lambda h: lambda env: h(f(env), g(env)))(_FLOAT_OPS[op]),
+    call=_call)
+
+
+def parse_expression(text: str, functions: set[str], terminals: set[str]) -> Expr:
+    """A safe evaluator of a controller expression (see `walk`)."""
+    return walk(text, functions, terminals, CLOSURES)
 
 
 class PortableController:
