@@ -26,7 +26,7 @@ def evolve(task: str | Task = "jumper", out: str | Path | None = None, *,
     base = config or cfg.RunConfig()
     name = task.name if isinstance(task, Task) else str(task)
     config = cfg.replace(base, task=name, **overrides)
-    folder = Path(out) if out is not None else Path("runs") / f"{Path(name).stem}-seed{config.seed}"
+    folder = Path(out) if out is not None else runner.default_folder(config)
     return runner.evolve(config, folder, force=force, hooks=hooks,
                          task=task if isinstance(task, Task) else None, executor=executor,
                          workers=workers)

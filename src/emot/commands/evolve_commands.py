@@ -81,17 +81,14 @@ def evolve(args: argparse.Namespace) -> int:
         from emot.sim.rollout import default_threads
 
         config = cfg.replace(config, threads=max(1, default_threads() // args.workers))
-    name = Path(config.task).stem
-    out = args.out or Path("runs") / f"{name}-seed{config.seed}"
+    out = args.out or runner.default_folder(config)
+    if args.resume:  # the very path of `emot resume`: the folder's own config decides
+        return _resume(Path(out), args)
     with Progress(config.generations, args.quiet) as progress, \
             _executor(args) as (executor, workers):
         try:
-            if args.resume:
-                result = runner.resume(out, hooks=(progress.update,), executor=executor,
-                                       workers=workers)
-            else:
-                result = runner.evolve(config, out, force=args.force, hooks=(progress.update,),
-                                       executor=executor, workers=workers)
+            result = runner.evolve(config, out, force=args.force, hooks=(progress.update,),
+                                   executor=executor, workers=workers)
         except KeyboardInterrupt:
             return _interrupted(out)
     summary(result)
@@ -100,16 +97,20 @@ def evolve(args: argparse.Namespace) -> int:
 
 
 def resume(args: argparse.Namespace) -> int:
-    config = cfg.load(args.run / "config.toml") if (args.run / "config.toml").exists() else None
-    if (args.run / "best.json").exists():
-        raise EmotError(f"{args.run} is finished (best.json exists); nothing to resume")
+    return _resume(args.run, args)
+
+
+def _resume(folder: Path, args: argparse.Namespace) -> int:
+    config = cfg.load(folder / "config.toml") if (folder / "config.toml").exists() else None
+    if (folder / "best.json").exists():
+        raise EmotError(f"{folder} is finished (best.json exists); nothing to resume")
     with Progress(config.generations if config else 0, args.quiet) as progress, \
             _executor(args) as (executor, workers):
         try:
-            result = runner.resume(args.run, hooks=(progress.update,), executor=executor,
+            result = runner.resume(folder, hooks=(progress.update,), executor=executor,
                                    workers=workers)
         except KeyboardInterrupt:
-            return _interrupted(args.run)
+            return _interrupted(folder)
     summary(result)
     write_artifacts(result.folder, args)
     return 0

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -22,7 +23,7 @@ import numpy as np
 from emot.errors import EmotError
 from emot.gep import mutation, rand, recombination, selection, transposition
 from emot.gep.fitness import adjusted, normalized
-from emot.gep.genome import GenomeSpec, Population, random_population, validate
+from emot.gep.genome import GenomeSpec, Population, random_population
 
 SELECTIONS = ("tournament", "roulette")
 
@@ -54,9 +55,23 @@ class GepConfig:
         check_config(self)
 
 
-RATE_FIELDS = ("mutation", "is_transposition", "ris_transposition", "gene_transposition",
-               "one_point", "two_point", "gene_recombination", "dc_mutation",
-               "dc_transposition", "constant_mutation", "constant_tuning")
+class Rates(NamedTuple):
+    """Every operator's rate, by name, as the compiled kernels read them."""
+
+    mutation: float
+    is_transposition: float
+    ris_transposition: float
+    gene_transposition: float
+    one_point: float
+    two_point: float
+    gene_recombination: float
+    dc_mutation: float
+    dc_transposition: float
+    constant_mutation: float
+    constant_tuning: float
+
+
+RATE_FIELDS = Rates._fields
 
 
 def check_config(c: GepConfig) -> None:
@@ -94,7 +109,7 @@ class Engine:
     config: GepConfig = GepConfig()
 
     @cached_property
-    def _rates(self) -> np.ndarray:
+    def _rates(self) -> Rates:
         return _rates(self.config)
 
     @cached_property
@@ -116,6 +131,16 @@ class Engine:
         Selection reads `weights` (non-negative, higher is better) when given, e.g. Ferreira's
         raw fitness for roulette; by default the normalized adjusted fitness (EMOT eq. 4).
         """
+        return self._tell(_tell_kernel, rng, state, standardized, weights)
+
+    def tell_stepwise(self, rng: np.random.Generator, state: GepState,
+                      standardized: np.ndarray, weights: np.ndarray | None = None) -> GepState:
+        """`tell` with the fused kernel's own source run by Python, which calls the
+        selection and operator kernels one by one on one stream: the oracle of `tell`."""
+        return self._tell(_tell_kernel.py_func, rng, state, standardized, weights)
+
+    def _tell(self, kernel, rng: np.random.Generator, state: GepState,
+              standardized: np.ndarray, weights: np.ndarray | None) -> GepState:
         pop = state.population
         std = _checked_fitness(standardized, pop.size)
         if weights is None:
@@ -123,34 +148,13 @@ class Engine:
         c, spec = self.config, self.spec
         elites = np.argsort(std, kind="stable")[: c.elites]
         lo, hi = spec.constant_range
-        genes, dc, consts = _tell_kernel(
+        genes, dc, consts = kernel(
             rand.seed_from(rng), pop.genes, pop.dc, pop.constants,
             np.ascontiguousarray(weights, np.float64), elites,
             c.selection == "tournament", c.tournament_size, spec.head, spec.n_functions,
             spec.n_symbols, spec.head_function_probability, spec.n_constants, lo, hi,
             spec.integer_constants, self._rates, self._lengths, c.tuning_scale)
         return GepState(Population(genes, dc, consts), state.generation + 1)
-
-    def tell_stepwise(self, rng: np.random.Generator, state: GepState,
-                      standardized: np.ndarray, weights: np.ndarray | None = None) -> GepState:
-        """`tell` through the selection and operator kernels called one by one from Python,
-        sharing one stream: the oracle of the fused `tell`."""
-        pop = state.population
-        std = _checked_fitness(standardized, pop.size)
-        if weights is None:
-            weights = normalized(adjusted(std))
-        c = self.config
-        elites = np.argsort(std, kind="stable")[: c.elites]
-        stream = rand.seed_from(rng)
-        w = np.ascontiguousarray(weights, np.float64)
-        n = pop.size - c.elites
-        parents = (selection.tournament_kernel(stream, w, n, c.tournament_size)
-                   if c.selection == "tournament" else selection.roulette_kernel(stream, w, n))
-        chosen = pop.take(np.concatenate([elites, parents]))
-        rest = Population(chosen.genes[c.elites:], chosen.dc[c.elites:],
-                          chosen.constants[c.elites:])
-        _modify_with(stream, self.spec, c, rest)
-        return GepState(chosen, state.generation + 1)
 
 
 def _checked_fitness(standardized: np.ndarray, size: int) -> np.ndarray:
@@ -168,12 +172,24 @@ def modify(rng: np.random.Generator, spec: GenomeSpec, c: GepConfig, pop: Popula
     Equivalent to `modify_stepwise` draw for draw (tested); one compiled call instead of one
     per operator is what makes a small population's generation cheap.
     """
+    return _modify(_modify_kernel, rng, spec, c, pop)
+
+
+def modify_stepwise(rng: np.random.Generator, spec: GenomeSpec, c: GepConfig, pop: Population
+                    ) -> Population:
+    """`modify` with the fused kernel's own source run by Python, calling each operator
+    kernel in turn on one stream (the oracle of the fused kernel)."""
+    return _modify(_modify_kernel.py_func, rng, spec, c, pop)
+
+
+def _modify(kernel, rng: np.random.Generator, spec: GenomeSpec, c: GepConfig,
+            pop: Population) -> Population:
     out = pop.copy()
     lo, hi = spec.constant_range
-    _modify_kernel(rand.seed_from(rng), out.genes, out.dc, out.constants, spec.head,
-                   spec.n_functions, spec.n_symbols, spec.head_function_probability,
-                   spec.n_constants, lo, hi, spec.integer_constants, _rates(c),
-                   np.asarray(c.transposition_lengths, np.int64), c.tuning_scale)
+    kernel(rand.seed_from(rng), out.genes, out.dc, out.constants, spec.head,
+           spec.n_functions, spec.n_symbols, spec.head_function_probability,
+           spec.n_constants, lo, hi, spec.integer_constants, _rates(c),
+           np.asarray(c.transposition_lengths, np.int64), c.tuning_scale)
     return out
 
 
@@ -196,58 +212,25 @@ def _tell_kernel(state, genes, dc, constants, weights, elites, tournament, tourn
     return new_genes, new_dc, new_constants
 
 
-def _modify_with(state: np.ndarray, spec: GenomeSpec, c: GepConfig, out: Population) -> None:
-    """The operator kernels one by one on `out`, in place."""
-    g, d, k = out.genes, out.dc, out.constants
-    r = _rates(c)
-    lengths = np.asarray(c.transposition_lengths, np.int64)
-    lo, hi = spec.constant_range
-    mutation.mutate_kernel(state, g, spec.head, spec.n_functions, spec.n_symbols,
-                           spec.head_function_probability, r[0])
-    transposition.transpose_is_kernel(state, g, spec.head, r[1], lengths)
-    transposition.transpose_ris_kernel(state, g, spec.head, spec.n_functions, r[2], lengths)
-    transposition.transpose_gene_kernel(state, g, d, k, r[3])
-    recombination.recombine_kernel(state, g, d, k, r[4], 1)
-    recombination.recombine_kernel(state, g, d, k, r[5], 2)
-    recombination.recombine_genes_kernel(state, g, d, k, r[6])
-    if spec.has_constants:
-        mutation.mutate_dc_kernel(state, d, spec.n_constants, r[7])
-        transposition.transpose_dc_is_kernel(state, d, r[8], lengths)
-        mutation.mutate_constants_kernel(state, k, lo, hi, spec.integer_constants, r[9])
-        mutation.tune_constants_kernel(state, k, lo, hi, spec.integer_constants, r[10],
-                                       c.tuning_scale)
-
-
-def _rates(c: GepConfig) -> np.ndarray:
-    return np.array([getattr(c, name) for name in RATE_FIELDS], dtype=np.float64)
+def _rates(c: GepConfig) -> Rates:
+    return Rates(*(float(getattr(c, name)) for name in RATE_FIELDS))
 
 
 @numba.njit(cache=True)
 def _modify_kernel(state, genes, dc, constants, head, n_functions, n_symbols, fprob,
                    n_constants, lo, hi, integer, rates, lengths, tuning_scale):
-    # rates in RATE_FIELDS order
-    mutation.mutate_kernel(state, genes, head, n_functions, n_symbols, fprob, rates[0])
-    transposition.transpose_is_kernel(state, genes, head, rates[1], lengths)
-    transposition.transpose_ris_kernel(state, genes, head, n_functions, rates[2], lengths)
-    transposition.transpose_gene_kernel(state, genes, dc, constants, rates[3])
-    recombination.recombine_kernel(state, genes, dc, constants, rates[4], 1)
-    recombination.recombine_kernel(state, genes, dc, constants, rates[5], 2)
-    recombination.recombine_genes_kernel(state, genes, dc, constants, rates[6])
+    mutation.mutate_kernel(state, genes, head, n_functions, n_symbols, fprob, rates.mutation)
+    transposition.transpose_is_kernel(state, genes, head, rates.is_transposition, lengths)
+    transposition.transpose_ris_kernel(state, genes, head, n_functions,
+                                       rates.ris_transposition, lengths)
+    transposition.transpose_gene_kernel(state, genes, dc, constants, rates.gene_transposition)
+    recombination.recombine_kernel(state, genes, dc, constants, rates.one_point, 1)
+    recombination.recombine_kernel(state, genes, dc, constants, rates.two_point, 2)
+    recombination.recombine_genes_kernel(state, genes, dc, constants, rates.gene_recombination)
     if n_constants > 0:
-        mutation.mutate_dc_kernel(state, dc, n_constants, rates[7])
-        transposition.transpose_dc_is_kernel(state, dc, rates[8], lengths)
-        mutation.mutate_constants_kernel(state, constants, lo, hi, integer, rates[9])
-        mutation.tune_constants_kernel(state, constants, lo, hi, integer, rates[10],
-                                       tuning_scale)
-
-
-def modify_stepwise(rng: np.random.Generator, spec: GenomeSpec, c: GepConfig, pop: Population
-                    ) -> Population:
-    """`modify` one operator kernel at a time from Python, sharing one stream (the oracle of
-    the fused kernel)."""
-    out = pop.copy()
-    _modify_with(rand.seed_from(rng), spec, c, out)
-    return out
-
-
-__all__ = ["Engine", "GepConfig", "GepState", "check_config", "modify", "validate"]
+        mutation.mutate_dc_kernel(state, dc, n_constants, rates.dc_mutation)
+        transposition.transpose_dc_is_kernel(state, dc, rates.dc_transposition, lengths)
+        mutation.mutate_constants_kernel(state, constants, lo, hi, integer,
+                                         rates.constant_mutation)
+        mutation.tune_constants_kernel(state, constants, lo, hi, integer,
+                                       rates.constant_tuning, tuning_scale)

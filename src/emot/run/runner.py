@@ -78,6 +78,11 @@ class RunResult:
         return float(self.best["fitness"]["standardized"])
 
 
+def default_folder(config: cfg.RunConfig) -> Path:
+    """Where a run goes unless told: runs/TASK-seedS."""
+    return Path("runs") / f"{Path(config.task).stem}-seed{config.seed}"
+
+
 def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
           task: Task | None = None, executor: Any = None, workers: int = 0) -> Run:
     given = task is not None
