@@ -16,7 +16,8 @@ def test_dask_workers_give_the_local_result(tmp_path):
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
                                   dashboard_address=None) as cluster, \
             distributed.Client(cluster) as client:
-        remote = runner.evolve(TINY, tmp_path / "dask", executor=client.get_executor())
+        remote = runner.evolve(TINY, tmp_path / "dask", executor=client.get_executor(),
+                               workers=len(client.nthreads()))
     assert remote.best == local.best
 
 
