@@ -43,6 +43,12 @@ def test_sim_never_imports_gep():
         assert not any(n.startswith("emot.gep") for n in imports(path)), path
 
 
+def test_export_reads_run_folders_without_the_runner():
+    """The run folder's formats (best.json, log.jsonl) live in export; run writes them."""
+    for path in (SRC / "export").glob("*.py"):
+        assert not any(n.startswith("emot.run") for n in imports(path)), path
+
+
 def test_no_eval_exec_or_pickle_in_the_package():
     for path in SRC.rglob("*.py"):
         tree = ast.parse(path.read_text())

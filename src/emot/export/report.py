@@ -10,16 +10,16 @@ from __future__ import annotations
 
 import html
 import json
+import tomllib
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from emot.export import controller
+from emot.errors import EmotError
+from emot.export import controller, logfile
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory
-from emot.run import config as cfg
-from emot.run import logfile
 
 HERE = Path(__file__).resolve().parent
 SIMPLIFY_BUDGET = 80  # sympy operations; bigger formulas are shown as they are
@@ -152,7 +152,7 @@ def render(run: Path, fps: float = 30.0) -> str:
     run = Path(run)
     best = controller.read(run / "best.json")
     log = logfile.read(run / "log.jsonl")
-    config = cfg.to_dict(cfg.load(run / "config.toml"))
+    config = _config(run / "config.toml")
     traj = Trajectory.load(run)
     fit = best["fitness"]
     success = fit.get("success")
@@ -191,6 +191,14 @@ def render(run: Path, fps: float = 30.0) -> str:
     for key, value in replacements.items():
         page = page.replace(key, value)
     return page
+
+
+def _config(path: Path) -> dict[str, Any]:
+    """The run's resolved settings, shown as they are in its config.toml."""
+    try:
+        return tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as exc:
+        raise EmotError(f"{path}: not valid TOML: {exc}") from None
 
 
 def write(run: Path, path: Path | None = None) -> Path:

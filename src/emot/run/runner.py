@@ -23,11 +23,11 @@ import numpy as np
 
 from emot import quality
 from emot.errors import EmotError
-from emot.export import controller
+from emot.export import controller, logfile
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population
-from emot.run import checkpoint, logfile
+from emot.run import checkpoint
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
 from emot.run.phenotypes import Evaluation, Evaluator
