@@ -72,8 +72,9 @@ def test_existing_run_is_not_overwritten(tmp_path):
     code, _, err = emot("evolve", "jumper", *QUICK, "--seed", "9", "--out", tmp_path / "r")
     assert code == 2 and "already holds a run" in err
     assert (tmp_path / "r" / "best.json").read_text() == before
-    code, _, err = emot("resume", tmp_path / "r")
-    assert code == 2 and "finished" in err
+    code, out, err = emot("resume", tmp_path / "r", "--no-video", "--no-glb", "--no-report")
+    assert code == 0 and "finished" in out and "nothing to resume" in out, err
+    assert (tmp_path / "r" / "best.json").read_text() == before
 
 
 def test_malformed_config(tmp_path):

@@ -1,7 +1,8 @@
 """emot: evolve the motion of physically simulated characters with Gene Expression Programming.
 
-The curated API: `evolve`, `resume`, `load_run`, and `Task` / `Scenario` / `Context` for
-writing your own judgement of a motion. The GEP engine alone lives in `emot.gep`.
+The curated API: `evolve`, `resume`, `load_run` (the CLI's jobs, with its names), `Task` /
+`Scenario` / `Context` for writing your own judgement of a motion, `check_task` to test one,
+and `EmotError`, what bad input raises. The GEP engine alone lives in `emot.gep`.
 
 The names load on first use (PEP 562), so `import emot.gep` pulls in numpy and numba only,
 never MuJoCo.
@@ -21,7 +22,8 @@ __version__ = "0.1.0"
 
 _WHERE = {"evolve": "emot.api", "load_run": "emot.api", "resume": "emot.api",
           "RunConfig": "emot.run.config", "RunResult": "emot.run.runner",
-          "Context": "emot.tasks.base", "Scenario": "emot.tasks.base", "Task": "emot.tasks.base"}
+          "Context": "emot.tasks.base", "Scenario": "emot.tasks.base", "Task": "emot.tasks.base",
+          "EmotError": "emot.errors", "check_task": "emot.run.contract"}
 
 __all__ = sorted([*_WHERE, "__version__"])
 

@@ -1,44 +1,178 @@
-"""The curated Python API: evolve, resume, load_run."""
+"""The curated Python API: the CLI's jobs with the CLI's names and defaults.
+
+`emot.evolve("worm.xml", task="worm_task.py", population=30, generations=20, video=False)`
+is `emot evolve worm.xml --task worm_task.py --population 30 --generations 20 --no-video`:
+the same config, the same run folder, the same artifacts at the end. The CLI is a thin layer
+over these functions.
+"""
 
 from __future__ import annotations
 
+import dataclasses
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from emot.errors import EmotError
 from emot.run import config as cfg
 from emot.run import runner
 from emot.run.runner import Hook, RunResult
 from emot.tasks.base import Task
+from emot.tasks.loader import PACKAGED
+
+# the CLI's option names -> RunConfig fields (gep_ prefix: GepConfig fields)
+_CLI_NAMES = {"population": "gep_population_size", "generations": "generations",
+              "head": "head", "seed": "seed", "duration": "duration", "threads": "threads",
+              "cache": "cache"}
+ARTIFACTS = {"video": "mp4", "glb": "glb", "report": "report"}  # opt-out flags -> formats
 
 
-def evolve(task: str | Task = "jumper", out: str | Path | None = None, *,
-           config: cfg.RunConfig | None = None, force: bool = False,
-           hooks: tuple[Hook, ...] = (), executor: Any = None, workers: int = 0,
-           **overrides: Any) -> RunResult:
-    """Evolve a controller and write a run folder; returns the result.
+def known_settings() -> list[str]:
+    """Every keyword `evolve` takes as a setting."""
+    fields = {f.name for f in dataclasses.fields(cfg.RunConfig)} - {"gep", "task", "character"}
+    gep = {f"gep_{f.name}" for f in dataclasses.fields(cfg.GepConfig)}
+    return sorted(set(_CLI_NAMES) | fields | gep)
 
-    `task` is a packaged task (`"jumper"`, `"madzia"`), a path to a task file, or a `Task`.
-    `overrides` are RunConfig fields (`generations=20`, `seed=3`) or GepConfig fields with a
-    `gep_` prefix (`gep_population_size=50`). `executor` (any concurrent.futures.Executor,
-    e.g. `distributed.Client(address).get_executor()`) runs the simulations on its workers,
-    each generation cut into `workers` chunks (say how many it has; 0: this machine's cores).
+
+def settings(**given: Any) -> dict[str, Any]:
+    """The CLI's names (and RunConfig / gep_ GepConfig fields) as `cfg.replace` changes;
+    an unknown name is one EmotError listing the known ones."""
+    known = known_settings()
+    out = {}
+    for name, value in given.items():
+        if name not in known:
+            raise EmotError(f"unknown setting {name!r}; known: {', '.join(known)}")
+        out[_CLI_NAMES.get(name, name)] = value
+    return out
+
+
+def resolve(base: cfg.RunConfig, character: str | None, task: str | None,
+            **given: Any) -> cfg.RunConfig:
+    """The run's config from the CLI's arguments: a packaged name (the character and its
+    task) or an MJCF file (then a task file is needed); paths made absolute."""
+    resolved_character = None
+    if character:
+        if character in PACKAGED:
+            task = task or character
+        elif character.endswith(".xml"):
+            if not task:
+                raise EmotError(f"{character}: a character of your own needs a task: "
+                                "--task my_task.py")
+            path = Path(character)
+            if not path.is_file():
+                raise EmotError(f"{character}: no such file (looked at {path.resolve()})")
+            resolved_character = str(path.resolve())
+        else:
+            raise EmotError(f"no character {character!r}: give one of "
+                            f"{', '.join(PACKAGED)} or an MJCF file (.xml)")
+    if task and task not in PACKAGED:
+        task = str(Path(task).resolve())
+    return cfg.replace(base, task=task, character=resolved_character, **settings(**given))
+
+
+def evolve(character: str | None = None, task: str | Task | None = None, *,
+           out: str | Path | None = None, config: str | Path | cfg.RunConfig | None = None,
+           force: bool = False, resume: bool = False, video: bool = True, glb: bool = True,
+           report: bool = True, progress: bool = False, hooks: tuple[Hook, ...] = (),
+           executor: Any = None, workers: int = 0, **given: Any) -> RunResult:
+    """Evolve a controller, write the run folder and its artifacts; returns the result.
+
+    `character`: a packaged name (`"jumper"`, `"madzia"`: its own task too) or an MJCF file
+    (then give `task`). `task`: a packaged task, a task file, or a `Task`. Settings take the
+    CLI's names (`population`, `generations`, `head`, `seed`, `duration`, `threads`,
+    `cache`) or any RunConfig field, or a GepConfig field with a `gep_` prefix. `video`,
+    `glb`, `report`: the artifacts written at the end. `progress`: the CLI's progress
+    output on stderr. `executor` (any concurrent.futures.Executor, e.g. a Dask client's)
+    simulates on its workers, in `workers` chunks a generation (0: this machine's cores).
     """
-    base = config or cfg.RunConfig()
-    name = task.name if isinstance(task, Task) else str(task)
-    config = cfg.replace(base, task=name, **overrides)
-    folder = Path(out) if out is not None else runner.default_folder(config)
-    return runner.evolve(config, folder, force=force, hooks=hooks,
-                         task=task if isinstance(task, Task) else None, executor=executor,
-                         workers=workers)
+    given_task = task if isinstance(task, Task) else None
+    conf = run_config(config, character, None if given_task else task, **given)
+    if given_task is not None:
+        conf = cfg.replace(conf, task=given_task.name)
+    folder = Path(out) if out is not None else runner.default_folder(conf)
+    if resume:
+        return _resume(folder, given_task, video, glb, report, progress, hooks, executor,
+                       workers)
+    result = run(conf, folder, force, given_task, progress, hooks, executor, workers)
+    write_artifacts(result.folder, video=video, glb=glb, report=report)
+    return result
 
 
-def resume(folder: str | Path, task: Task | None = None, hooks: tuple[Hook, ...] = (),
-           executor: Any = None, workers: int = 0) -> RunResult:
-    """Continue an interrupted run from its last checkpoint."""
-    return runner.resume(Path(folder), hooks=hooks, task=task, executor=executor,
-                         workers=workers)
+def run_config(config: str | Path | cfg.RunConfig | None, character: str | None,
+               task: str | None, **given: Any) -> cfg.RunConfig:
+    """The config a run would use: a config file or object (default: the paper's), the
+    character and task, and the settings given."""
+    base = cfg.load(Path(config)) if isinstance(config, str | Path) else (
+        config or cfg.RunConfig())
+    return resolve(base, character, task, **given)
+
+
+def run(config: cfg.RunConfig, folder: Path, force: bool = False, task: Task | None = None,
+        progress: bool = False, hooks: tuple[Hook, ...] = (), executor: Any = None,
+        workers: int = 0) -> RunResult:
+    """Evolve to the end in `folder` (no artifacts): what `evolve` does before them."""
+    from emot.progress import Progress
+
+    with Progress(config.generations, quiet=not progress) as bar:
+        return runner.evolve(config, folder, force=force, hooks=(*hooks, bar.update),
+                             task=task, executor=executor, workers=workers)
+
+
+def resume(folder: str | Path, task: Task | None = None, *, video: bool = True,
+           glb: bool = True, report: bool = True, progress: bool = False,
+           hooks: tuple[Hook, ...] = (), executor: Any = None, workers: int = 0) -> RunResult:
+    """Continue an interrupted run from its last checkpoint, then write its artifacts. A
+    finished run is not run again: only the artifacts it lacks are written."""
+    return _resume(Path(folder), task, video, glb, report, progress, hooks, executor, workers)
+
+
+def _resume(folder: Path, task: Task | None, video: bool, glb: bool, report: bool,
+            progress: bool, hooks: tuple[Hook, ...], executor: Any, workers: int
+            ) -> RunResult:
+    if finished(folder):  # complete what a Ctrl-C during the artifacts may have left out
+        write_artifacts(folder, video=video, glb=glb, report=report, missing_only=True)
+        return runner.load_run(folder)
+    result = continue_run(folder, task, progress, hooks, executor, workers)
+    write_artifacts(result.folder, video=video, glb=glb, report=report)
+    return result
+
+
+def finished(folder: Path) -> bool:
+    """Whether the run in `folder` has evolved to its end (best.json is written last)."""
+    return (Path(folder) / "best.json").exists()
+
+
+def continue_run(folder: Path, task: Task | None = None, progress: bool = False,
+                 hooks: tuple[Hook, ...] = (), executor: Any = None, workers: int = 0
+                 ) -> RunResult:
+    """Evolve an interrupted run from its checkpoint to the end (no artifacts)."""
+    from emot.progress import Progress
+
+    config = cfg.load(folder / "config.toml") if (folder / "config.toml").exists() else None
+    with Progress(config.generations if config else 0, quiet=not progress) as bar:
+        return runner.resume(folder, hooks=(*hooks, bar.update), task=task,
+                             executor=executor, workers=workers)
+
+
+def write_artifacts(folder: Path, video: bool = True, glb: bool = True, report: bool = True,
+                    missing_only: bool = False,
+                    announce: Callable[[Path], None] | None = None) -> list[Path]:
+    """The default artifacts of a finished run (best.mp4, best.glb, report.html), unless
+    switched off; with `missing_only`, only those not there yet. `announce` is told each
+    path as it is written."""
+    from emot.export.artifacts import default_path, export
+
+    wanted = {"video": video, "glb": glb, "report": report}
+    written = []
+    for flag, fmt in ARTIFACTS.items():
+        if wanted[flag] and not (missing_only and default_path(folder, fmt).exists()):
+            written.append(export(folder, fmt))
+            if announce is not None:
+                announce(written[-1])
+    return written
 
 
 def load_run(folder: str | Path) -> RunResult:
-    """A finished run: its best controller (best.json content) and its log."""
+    """A run's best controller and log; an unfinished run (no best.json yet) gives
+    `finished=False`, its log so far and its config, and `best` empty."""
     return runner.load_run(Path(folder))

@@ -6,8 +6,8 @@ import argparse
 import contextlib
 import sys
 from pathlib import Path
-from typing import Any
 
+from emot import api
 from emot.errors import EmotError
 from emot.run import config as cfg
 from emot.run import runner
@@ -54,25 +54,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
 
 
 def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
-    base = cfg.load(args.config) if args.config else cfg.RunConfig()
-    task, character = args.task, None
-    if args.character:
-        if args.character in PACKAGED:
-            task = task or args.character
-        elif args.character.endswith(".xml"):
-            if not args.task:
-                raise EmotError(f"{args.character}: a character of your own needs a task: "
-                                "--task my_task.py")
-            character = str(Path(args.character).resolve())
-        else:
-            raise EmotError(f"no character {args.character!r}: give one of "
-                            f"{', '.join(PACKAGED)} or an MJCF file (.xml)")
-    if task and task not in PACKAGED:
-        task = str(Path(task).resolve())
-    return cfg.replace(base, task=task, character=character, seed=args.seed,
-                       generations=args.generations, head=args.head, duration=args.duration,
-                       threads=args.threads, cache=False if args.no_cache else None,
-                       gep_population_size=args.population)
+    return api.run_config(args.config, args.character, args.task, seed=args.seed,
+                          generations=args.generations, head=args.head,
+                          duration=args.duration, threads=args.threads,
+                          cache=False if args.no_cache else None, population=args.population)
 
 
 def evolve(args: argparse.Namespace) -> int:
@@ -81,19 +66,16 @@ def evolve(args: argparse.Namespace) -> int:
         from emot.sim.rollout import default_threads
 
         config = cfg.replace(config, threads=max(1, default_threads() // args.workers))
-    out = args.out or runner.default_folder(config)
+    out = Path(args.out or runner.default_folder(config))
     if args.resume:  # the very path of `emot resume`: the folder's own config decides
-        return _resume(Path(out), args)
-    with Progress(config.generations, args.quiet) as progress, \
-            _executor(args) as (executor, workers):
+        return _resume(out, args)
+    with _executor(args) as (executor, workers):
         try:
-            result = runner.evolve(config, out, force=args.force, hooks=(progress.update,),
-                                   executor=executor, workers=workers)
+            result = api.run(config, out, args.force, progress=not args.quiet,
+                             executor=executor, workers=workers)
         except KeyboardInterrupt:
             return _interrupted(out)
-    summary(result)
-    write_artifacts(result.folder, args)
-    return 0
+    return _finish(result, args)
 
 
 def resume(args: argparse.Namespace) -> int:
@@ -101,29 +83,36 @@ def resume(args: argparse.Namespace) -> int:
 
 
 def _resume(folder: Path, args: argparse.Namespace) -> int:
-    config = cfg.load(folder / "config.toml") if (folder / "config.toml").exists() else None
-    if (folder / "best.json").exists():
-        raise EmotError(f"{folder} is finished (best.json exists); nothing to resume")
-    with Progress(config.generations if config else 0, args.quiet) as progress, \
-            _executor(args) as (executor, workers):
+    if api.finished(folder):
+        written = _artifacts(folder, args, missing_only=True)
+        if not written:
+            print(f"{folder} is finished and has its artifacts; nothing to resume (see it: "
+                  f"emot report {folder}, emot replay {folder})")
+        return 0
+    with _executor(args) as (executor, workers):
         try:
-            result = runner.resume(folder, hooks=(progress.update,), executor=executor,
-                                   workers=workers)
+            result = api.continue_run(folder, progress=not args.quiet, executor=executor,
+                                      workers=workers)
         except KeyboardInterrupt:
             return _interrupted(folder)
+    return _finish(result, args)
+
+
+def _finish(result: runner.RunResult, args: argparse.Namespace) -> int:
     summary(result)
-    write_artifacts(result.folder, args)
+    try:
+        _artifacts(result.folder, args)
+    except KeyboardInterrupt:
+        print(f"emot: interrupted while writing the artifacts; the run is finished: "
+              f"emot resume {result.folder} writes the missing ones", file=sys.stderr)
+        return 130
     return 0
 
 
-def write_artifacts(folder: Path, args: argparse.Namespace) -> None:
-    """The default artifacts of a finished run, unless skipped."""
-    from emot.export.artifacts import export
-
-    skip = {"mp4": args.no_video, "glb": args.no_glb, "report": args.no_report}
-    for fmt, skipped in skip.items():
-        if not skipped:
-            print(f"wrote {export(folder, fmt)}")
+def _artifacts(folder: Path, args: argparse.Namespace, missing_only: bool = False) -> list:
+    return api.write_artifacts(folder, video=not args.no_video, glb=not args.no_glb,
+                               report=not args.no_report, missing_only=missing_only,
+                               announce=lambda path: print(f"wrote {path}"))
 
 
 @contextlib.contextmanager
@@ -172,8 +161,10 @@ def summary(result: runner.RunResult) -> None:
           f"{sum(x['wall_s'] for x in result.log):.1f} s, simulated: "
           f"{sum(x['simulated'] for x in result.log)}, cache hits: "
           f"{sum(x['cache_hits'] for x in result.log)}")
-    print(f"best fitness: {fit['standardized']:.4f} (adjusted {fit['adjusted']:.4f}), "
-          f"success: {fit['success']}")
+    verdict = ("" if fit["success"] is None else
+               f", success: {'yes' if fit['success'] else 'no'}")
+    print(f"best fitness: {fit['standardized']:.4f} (adjusted {fit['adjusted']:.4f})"
+          f"{verdict}")
     print("measures: " + ", ".join(f"{k} {v:.4g}" for k, v in fit["measures"].items()))
     if "quality" in fit:
         from emot.quality import describe
@@ -183,38 +174,3 @@ def summary(result: runner.RunResult) -> None:
               f"({describe(q['values'], q['passed'])})")
     for gene in result.best["genes"]:
         print(f"  {gene['actuator']} = {gene['expression']}")
-
-
-class Progress:
-    """A progress bar on a terminal; one line per generation otherwise."""
-
-    def __init__(self, total: int, quiet: bool):
-        self.total, self.quiet = total, quiet
-        self.bar: Any = None
-
-    def __enter__(self) -> Progress:
-        if not self.quiet and sys.stderr.isatty():
-            from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeRemainingColumn
-            from rich.progress import Progress as Bar
-            self.bar = Bar(TextColumn("generation"), MofNCompleteColumn(), BarColumn(),
-                           TextColumn("{task.fields[status]}"), TimeRemainingColumn(),
-                           transient=False)
-            self.bar.__enter__()
-            self.task = self.bar.add_task("evolve", total=self.total, status="")
-        return self
-
-    def update(self, line: dict[str, Any]) -> None:
-        evals = line["simulated"] / max(line["wall_s"], 1e-9)
-        quality = line.get("best_quality", {}).get("all_passed")
-        status = (f"best {line['best']:.4f} mean {line['mean'] or float('nan'):.4f} "
-                  f"{evals:.0f} sims/s flagged {line['flagged']} "
-                  f"success {line['best_success']} quality {'pass' if quality else 'fail'}")
-        if self.bar is not None:
-            self.bar.update(self.task, completed=line["generation"], status=status)
-        elif not self.quiet:
-            print(f"generation {line['generation']}/{self.total}: {status}", file=sys.stderr,
-                  flush=True)
-
-    def __exit__(self, *exc: object) -> None:
-        if self.bar is not None:
-            self.bar.__exit__(*exc)

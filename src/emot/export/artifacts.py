@@ -10,13 +10,22 @@ from emot.errors import EmotError
 
 FORMATS = ("mp4", "gif", "glb", "bvh", "report")
 DEFAULT = ("mp4", "glb", "report")  # what `emot evolve` writes at the end
+_NAMES = {"mp4": "best.mp4", "gif": "best.gif", "glb": "best.glb", "bvh": "best.bvh",
+          "report": "report.html"}
+
+
+def default_path(run: Path, fmt: str) -> Path:
+    """Where `export` writes `fmt` unless given a path."""
+    if fmt not in _NAMES:
+        raise EmotError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
+    return Path(run) / _NAMES[fmt]
 
 
 def export(run: Path, fmt: str, path: Path | None = None, **options) -> Path:
     """Write one artifact of a finished run; returns its path."""
     writers: dict[str, Callable[..., Path]] = {
-        "mp4": lambda: _video().write(run, path or Path(run) / "best.mp4", **options),
-        "gif": lambda: _video().write(run, path or Path(run) / "best.gif", **options),
+        "mp4": lambda: _video().write(run, path or default_path(run, "mp4"), **options),
+        "gif": lambda: _video().write(run, path or default_path(run, "gif"), **options),
         "glb": lambda: _module("gltf").write(run, path, **options),
         "bvh": lambda: _module("bvh").write(run, path, **options),
         "report": lambda: _module("report").write(run, path),

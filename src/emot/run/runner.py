@@ -299,8 +299,12 @@ def write_trajectory(run: Run, trace: Trace) -> None:
 
 
 def load_run(folder: Path) -> RunResult:
-    """A finished run's best controller and log."""
+    """A run's best controller and log; an unfinished run (no best.json yet: interrupted,
+    or still running) has `finished=False`, its log so far and an empty `best`."""
     folder = Path(folder)
-    best = controller.read(folder / "best.json")
+    if not (folder / "config.toml").exists():
+        raise EmotError(f"{folder} is not a run folder (no config.toml)")
     log = logfile.read(folder / "log.jsonl")
-    return RunResult(folder, best, log)
+    if not (folder / "best.json").exists():
+        return RunResult(folder, {}, log, finished=False)
+    return RunResult(folder, controller.read(folder / "best.json"), log)

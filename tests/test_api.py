@@ -1,0 +1,90 @@
+"""The Python API mirrors the CLI: same names, same defaults, same run folder, same artifacts."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+import emot
+from emot.sim.model import character_path
+
+QUICK = {"population": 6, "generations": 2, "duration": 0.3}
+NO_ARTIFACTS = {"video": False, "glb": False, "report": False}
+
+
+def test_evolve_takes_the_cli_names_and_gives_the_cli_result(tmp_path):
+    api = emot.evolve("jumper", out=tmp_path / "api", seed=4, **QUICK, **NO_ARTIFACTS)
+    cli = subprocess.run([sys.executable, "-m", "emot.cli", "evolve", "jumper", "--seed", "4",
+                          "--population", "6", "--generations", "2", "--duration", "0.3",
+                          "--quiet", "--no-video", "--no-glb", "--no-report", "--out",
+                          str(tmp_path / "cli")], capture_output=True, text=True)
+    assert cli.returncode == 0, cli.stderr
+    assert api.finished and (tmp_path / "api" / "best.json").read_text() == \
+        (tmp_path / "cli" / "best.json").read_text()
+    assert (tmp_path / "api" / "config.toml").read_text() == \
+        (tmp_path / "cli" / "config.toml").read_text()
+    assert not (tmp_path / "api" / "best.mp4").exists()
+
+
+def test_own_character_positional_and_task_keyword(tmp_path):
+    (tmp_path / "lamp.xml").write_text(character_path("jumper").read_text())
+    (tmp_path / "stand.py").write_text(
+        "from emot import Task\n"
+        "def measure(trace):\n"
+        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
+        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
+    result = emot.evolve(str(tmp_path / "lamp.xml"), task=str(tmp_path / "stand.py"),
+                         out=tmp_path / "run", **QUICK, **NO_ARTIFACTS)
+    assert set(result.best["fitness"]["measures"]) == {"tilt"}
+
+
+def test_unknown_keyword_is_one_clear_error_listing_the_known_ones(tmp_path):
+    with pytest.raises(emot.EmotError, match=r"unknown setting 'populaton'.*population"):
+        emot.evolve("jumper", out=tmp_path / "x", populaton=5)
+    assert not (tmp_path / "x").exists()
+    with pytest.raises(emot.EmotError, match="unknown setting 'vidoe'"):
+        emot.evolve("jumper", out=tmp_path / "x", vidoe=False)
+
+
+def test_artifacts_progress_and_a_finished_run_completed_by_resume(tmp_path, capsys):
+    folder = tmp_path / "run"
+    result = emot.evolve("jumper", out=folder, progress=True, **QUICK, video=False, glb=False)
+    assert "generation 2/2" in capsys.readouterr().err
+    assert (folder / "report.html").exists() and not (folder / "best.glb").exists()
+    (folder / "report.html").unlink()  # as if Ctrl-C hit while the artifacts were written
+    again = emot.resume(folder, video=False)
+    assert (folder / "report.html").exists() and (folder / "best.glb").exists()
+    assert again.best == result.best and again.finished
+
+
+def test_load_run_of_an_unfinished_run(tmp_path):
+    from emot.run import config as cfg
+    from emot.run import runner
+
+    folder = tmp_path / "run"
+    config = cfg.replace(cfg.RunConfig(), generations=3, duration=0.3, gep_population_size=6)
+
+    def stop(line):
+        if line["generation"] == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(config, folder, hooks=(stop,))
+    partial = emot.load_run(folder)
+    assert not partial.finished and partial.best == {}
+    assert [x["generation"] for x in partial.log] == [1, 2]
+    done = emot.resume(folder, **NO_ARTIFACTS)
+    assert done.finished and [x["generation"] for x in done.log] == [1, 2, 3]
+
+
+def test_cli_resume_of_a_finished_run_says_what_to_do(tmp_path):
+    folder = tmp_path / "run"
+    emot.evolve("jumper", out=folder, **QUICK, **NO_ARTIFACTS)
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", "resume", str(folder),
+                           "--no-video", "--no-glb", "--no-report"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "nothing to resume" in proc.stdout and "emot report" in proc.stdout
+    log = [json.loads(x) for x in (folder / "log.jsonl").read_text().splitlines()]
+    assert len(log) == 2  # nothing ran again
