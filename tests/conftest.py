@@ -2,6 +2,8 @@ from pathlib import Path
 
 import pytest
 
+import emot  # noqa: F401  (picks MuJoCo's GL backend before any test module imports mujoco)
+
 ROOT = Path(__file__).resolve().parents[1]
 SHARED = ROOT.parent / "shared"
 REFERENCE = SHARED / "reference"

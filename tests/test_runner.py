@@ -223,3 +223,26 @@ def test_incompatible_checkpoint(tmp_path):
     config.write_text(config.read_text().replace("head = 5", "head = 7"))
     with pytest.raises(EmotError, match="does not fit the run's config"):
         runner.resume(tmp_path / "run")
+
+
+def test_the_report_shows_the_function_that_runs():
+    """#18: the exact formula first; a shorter form only when it is the same function
+    (protected division included); LaTeX names readable."""
+    from emot.export.report import formulas
+    from emot.gep.primitives import BY_NAME
+
+    best = {"terminals": {"t": {}, "mid_pos[1]": {}, "a": {}},
+            "functions": {n: {"definition": BY_NAME[n].definition} for n in ("div", "ifneg")},
+            "genes": [{"actuator": "k0", "expression": "div(a, a)"},
+                      {"actuator": "k1", "expression": "div(mid_pos[1], t - t)"},
+                      {"actuator": "k2", "expression": "a * 1.0 + 0.0 + ifneg(t, a, a)"}]}
+    same, protected, folded = formulas(best)
+    assert same["expression"] == "div(a, a)" and same["simplified"] == "1"  # 1 also at a = 0
+    # plain division would give zoo (x / 0); protected division is 1 whenever y is 0
+    assert protected["simplified"] == "1"
+    assert folded["simplified"] == "2.0*a"
+    assert "\\mathrm{mid\\_pos}_{1}" not in same["latex"]
+    long = formulas({**best, "genes": [{"actuator": "k0",
+                                        "expression": "ifneg(t, div(a, mid_pos[1]), a)"}]})[0]
+    assert long["simplified"] == "" or "Piecewise" in long["simplified"]
+    assert "\\mathrm{mid\\_pos}_{1}" in long["latex"]

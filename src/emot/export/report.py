@@ -79,22 +79,60 @@ def fitness_chart(log: list[dict[str, Any]], width: int = 480, height: int = 260
 
 
 def formulas(best: dict[str, Any]) -> list[dict[str, str]]:
-    """Per gene: actuator, exact expression, simplified form and LaTeX."""
+    """Per gene: its actuator; the exact expression (what runs, protected functions as
+    such); a shorter form when sympy finds one for the exact function (guards included) and
+    it agrees with the exact one at sampled points, else ""; LaTeX of what is shown."""
     import sympy as sp
 
     from emot.gep.primitives import BY_NAME
 
     terminals = {name: sp.Symbol(name, real=True) for name in best["terminals"]}
-    functions = {name: (lambda p: (lambda *a: p.sympy(sp, *a)))(BY_NAME[name])
+    functions = {name: (lambda p: (lambda *a: p.sympy_exact(sp, *a)))(BY_NAME[name])
                  for name in best["functions"]}
+    names = {symbol: _latex_name(name) for name, symbol in terminals.items()}
     out = []
     for gene in best["genes"]:
-        expr = _sympy_of(gene["expression"], terminals, functions)
-        if sp.count_ops(expr) <= SIMPLIFY_BUDGET:
-            expr = sp.simplify(expr)
-        out.append({"actuator": gene["actuator"], "expression": gene["expression"],
-                    "simplified": str(expr), "latex": sp.latex(expr)})
+        text = gene["expression"]
+        exact = _sympy_of(text, terminals, functions)
+        simpler = _simpler(exact, text, controller.parse_expression(
+            text, set(functions), set(terminals)), terminals)
+        out.append({"actuator": gene["actuator"], "expression": text,
+                    "simplified": "" if simpler is None else str(simpler),
+                    "latex": sp.latex(exact if simpler is None else simpler,
+                                      symbol_names=names)})
     return out
+
+
+def _simpler(exact: Any, text: str, closure: Any, terminals: dict[str, Any]) -> Any:
+    """sympy's simplification of the exact function if it reads shorter than the exact
+    text and agrees with the replayed closure at sampled points (a check on sympy, which
+    is sound on the exact forms)."""
+    import sympy as sp
+
+    if sp.count_ops(exact) > SIMPLIFY_BUDGET:
+        return None
+    candidate = sp.simplify(exact)
+    if len(str(candidate)) >= len(text):
+        return None
+    names = list(terminals)
+    function = sp.lambdify([terminals[n] for n in names], candidate, "math")
+    rng = np.random.default_rng(0)
+    for point in [np.zeros(len(names)), *rng.normal(0.0, 2.0, (24, len(names)))]:
+        env = dict(zip(names, (float(v) for v in point), strict=True))
+        try:
+            want, got = closure(env), float(function(*point))
+        except (OverflowError, ZeroDivisionError, ValueError, TypeError):
+            return None
+        if not np.isclose(want, got, rtol=1e-9, atol=1e-12):
+            return None
+    return candidate
+
+
+def _latex_name(name: str) -> str:
+    """`mid_pos[1]` -> \\mathrm{mid\\_pos}_{1}: a terminal's name as LaTeX, readable."""
+    base, _, index = name.partition("[")
+    body = "\\mathrm{" + base.replace("_", "\\_") + "}"
+    return body + ("_{" + index.rstrip("]") + "}" if index else "")
 
 
 def _sympy_of(text: str, terminals: dict, functions: dict) -> Any:
@@ -167,11 +205,7 @@ def render(run: Path, fps: float = 30.0) -> str:
                         ("wall time", f"{sum(x['wall_s'] for x in log):.1f} s"),
                         ("simulated duration", f"{best['duration']:g} s at "
                                                f"{best['timestep']:g} s steps")])
-    rows = "".join(
-        f"<tr><th>{html.escape(f['actuator'])}</th><td><pre>{html.escape(f['simplified'])}"
-        f"</pre><details><summary>exact and LaTeX</summary><pre>{html.escape(f['expression'])}"
-        f"</pre><pre>{html.escape(f['latex'])}</pre></details></td></tr>"
-        for f in formulas(best))
+    rows = "".join(_formula_row(f) for f in formulas(best))
     task = Path(str(config.get("task", "run"))).stem
     page = (HERE / "report_template.html").read_text()
     replacements = {
@@ -182,8 +216,8 @@ def render(run: Path, fps: float = 30.0) -> str:
         "@QUALITY@": quality_badges(fit),
         "@CHART@": fitness_chart(log),
         "@METRICS@": metrics,
-        "@FORMULAS@": f"<table>{rows}</table>",
-        "@PARAMETERS@": _table(_flatten(config)),
+        "@FORMULAS@": f"<table>{rows}</table>{_definitions(best)}",
+        "@PARAMETERS@": _table(_flatten(_as_run(config, best))),
         "@DATA@": json.dumps(_player_data(traj, fps), separators=(",", ":")).replace(
             "</", "<\\/"),
         "@THREE@": (HERE / "vendor" / "three.min.js").read_text(),
@@ -191,6 +225,36 @@ def render(run: Path, fps: float = 30.0) -> str:
     for key, value in replacements.items():
         page = page.replace(key, value)
     return page
+
+
+def _definitions(best: dict[str, Any]) -> str:
+    """What each function in the formulas computes, exactly (from the controller file)."""
+    items = "".join(f"<li><code>{html.escape(name)}</code>: {html.escape(f['definition'])}</li>"
+                    for name, f in best["functions"].items())
+    return f'<ul class="definitions">{items}</ul>'
+
+
+def _formula_row(f: dict[str, str]) -> str:
+    simpler = (f'<p class="same">the same function, shorter:</p><pre>'
+               f'{html.escape(f["simplified"])}</pre>' if f["simplified"] else "")
+    return (f"<tr><th>{html.escape(f['actuator'])}</th><td><pre class=\"exact\">"
+            f"{html.escape(f['expression'])}</pre>{simpler}<details><summary>LaTeX</summary>"
+            f"<pre>{html.escape(f['latex'])}</pre></details></td></tr>")
+
+
+def _as_run(config: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
+    """The settings as they ran: a 0 or empty that means "the task's" or "all cores" is
+    replaced by what the controller file says was simulated."""
+    ran = dict(config)
+    for key in ("duration", "frame_every", "control_interval"):
+        if not ran.get(key) and key in best:
+            ran[key] = f"{best[key]:g} (the task's)"
+    if not ran.get("character"):
+        ran["character"] = f"the task's ({best.get('model', 'model.xml')} in the run folder)"
+    if not ran.get("threads"):
+        ran["threads"] = "all cores"
+    ran["timestep"] = f"{best['timestep']:g} s"
+    return ran
 
 
 def _config(path: Path) -> dict[str, Any]:

@@ -100,6 +100,12 @@ class Primitive:
     infix: str | None  # '+', '-', '*' as an operator in text; None: written as name(args)
     definition: str
     char: str | None = None  # one-character symbol for written K-expressions
+    # the exact function as sympy, guards included (None: `sympy` is already exact); what
+    # a controller's formula must show, since its protected forms are what runs
+    exact_sympy: Callable[..., Any] | None = None
+
+    def sympy_exact(self, sp: Any, *args: Any) -> Any:
+        return (self.exact_sympy or self.sympy)(sp, *args)
 
 
 def _sp_div(sp: Any, x: Any, y: Any) -> Any:
@@ -110,12 +116,32 @@ def _sp_ifneg(sp: Any, x: Any, y: Any, z: Any) -> Any:
     return sp.Piecewise((y, x < 0), (z, True))
 
 
+def _exact_div(sp: Any, x: Any, y: Any) -> Any:
+    return sp.Piecewise((x / y, sp.Abs(y) > sp.Float(1e-9)), (sp.Integer(1), True))
+
+
+def _exact_log(sp: Any, x: Any) -> Any:
+    return sp.Piecewise((sp.log(sp.Abs(x)), sp.Abs(x) > sp.Float(1e-9)), (sp.Integer(0), True))
+
+
+def _exact_exp(sp: Any, x: Any) -> Any:
+    return sp.exp(sp.Min(x, sp.Integer(50)))
+
+
+def _exact_sin(sp: Any, x: Any) -> Any:
+    return sp.Piecewise((sp.sin(x), sp.Abs(x) < sp.Float(1e15)), (sp.Integer(0), True))
+
+
+def _exact_cos(sp: Any, x: Any) -> Any:
+    return sp.Piecewise((sp.cos(x), sp.Abs(x) < sp.Float(1e15)), (sp.Integer(1), True))
+
+
 _TABLE = (
     Primitive("add", 2, 0, _add, lambda sp, x, y: x + y, "+", "x + y", "+"),
     Primitive("sub", 2, 1, _sub, lambda sp, x, y: x - y, "-", "x - y", "-"),
     Primitive("mul", 2, 2, _mul, lambda sp, x, y: x * y, "*", "x * y", "*"),
     Primitive("div", 2, 3, _div, _sp_div, None,
-              "protected division: x / y if abs(y) > 1e-9 else 1.0", "/"),
+              "protected division: x / y if abs(y) > 1e-9 else 1.0", "/", _exact_div),
     Primitive("sqrt", 1, 4, _sqrt, lambda sp, x: sp.sqrt(sp.Abs(x)), None,
               "protected square root: math.sqrt(abs(x))", "Q"),
     Primitive("ifneg", 3, 5, _ifneg, _sp_ifneg, None,
@@ -127,15 +153,16 @@ _TABLE = (
     Primitive("max", 2, 9, _max, lambda sp, x, y: sp.Max(x, y), None,
               "x if x > y else y"),
     Primitive("sin", 1, 10, _sin, lambda sp, x: sp.sin(x), None,
-              "math.sin(x) if abs(x) < 1e15 else 0.0", "S"),
+              "math.sin(x) if abs(x) < 1e15 else 0.0", "S", _exact_sin),
     Primitive("cos", 1, 11, _cos, lambda sp, x: sp.cos(x), None,
-              "math.cos(x) if abs(x) < 1e15 else 1.0", "C"),
+              "math.cos(x) if abs(x) < 1e15 else 1.0", "C", _exact_cos),
     Primitive("tanh", 1, 12, _tanh, lambda sp, x: sp.tanh(x), None,
               "math.tanh(x)", "T"),
     Primitive("exp", 1, 13, _exp, lambda sp, x: sp.exp(x), None,
-              "protected exponential: math.exp(min(x, 50.0))", "E"),
+              "protected exponential: math.exp(min(x, 50.0))", "E", _exact_exp),
     Primitive("log", 1, 14, _log, lambda sp, x: sp.log(sp.Abs(x)), None,
-              "protected logarithm: math.log(abs(x)) if abs(x) > 1e-9 else 0.0", "L"),
+              "protected logarithm: math.log(abs(x)) if abs(x) > 1e-9 else 0.0", "L",
+              _exact_log),
     Primitive("sq", 1, 15, _sq, lambda sp, x: x**2, None, "x * x", "P"),
 )
 
