@@ -18,7 +18,7 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.gep.algorithm import GepState
-from emot.gep.genome import Population
+from emot.gep.genome import SYMBOL_DTYPE, Population
 
 FORMAT = "emot-checkpoint/1"
 NAME = "state.npz"
@@ -57,19 +57,74 @@ def _fsync_dir(folder: Path) -> None:
         os.close(fd)
 
 
+MAX_ELEMENTS = 10**8  # per array: far above any population emot can evolve
+_ARRAYS = {"genes": "i", "dc": "i", "constants": "f", "header": "U"}
+
+
 def read(folder: Path) -> Checkpoint:
+    """The checkpoint in `folder`, its arrays' shapes and kinds checked before they are
+    loaded and its header's fields before they are used (the genomes themselves are checked
+    against the run's spec by the runner: `genome.validate`)."""
     path = folder / NAME
     if not path.exists():
         raise EmotError(f"{folder}: no checkpoint ({NAME}); is this a run folder?")
     try:
+        _check_members(path)
         with np.load(path, allow_pickle=False) as data:
             header = json.loads(str(data["header"]))
-            pop = Population(data["genes"], data["dc"], data["constants"])
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError) as exc:
-        raise EmotError(f"{path}: the checkpoint is corrupt ({exc}); it cannot be resumed") \
-            from None
-    if header.get("format") != FORMAT:
-        raise EmotError(f"{path}: checkpoint format {header.get('format')!r}, this emot reads "
-                        f"{FORMAT!r}")
-    return Checkpoint(GepState(pop, int(header["generation"])), header["rng_state"],
-                      header.get("last_log"))
+            pop = Population(_symbols(data["genes"]), _symbols(data["dc"]),
+                             np.asarray(data["constants"], np.float64))
+    except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError,
+            RecursionError) as exc:
+        raise EmotError(f"{path}: the checkpoint is corrupt ({_short(exc)}); it cannot be "
+                        "resumed") from None
+    if not isinstance(header, dict) or header.get("format") != FORMAT:
+        got = header.get("format") if isinstance(header, dict) else type(header).__name__
+        raise EmotError(f"{path}: checkpoint format {got!r}, this emot reads {FORMAT!r}")
+    generation, rng_state = header.get("generation"), header.get("rng_state")
+    if not isinstance(generation, int) or isinstance(generation, bool) or generation < 0:
+        raise EmotError(f"{path}: the checkpoint's generation is {generation!r}, not a count")
+    _check_rng_state(path, rng_state)
+    last = header.get("last_log")
+    if last is not None and not isinstance(last, dict):
+        raise EmotError(f"{path}: the checkpoint's last log line is not an object")
+    return Checkpoint(GepState(pop, generation), rng_state, last)
+
+
+def _check_members(path: Path) -> None:
+    """Each array's dtype kind and size from its .npy header, before reading its data."""
+    with zipfile.ZipFile(path) as archive:
+        names = {n.removesuffix(".npy") for n in archive.namelist()}
+        if names != set(_ARRAYS):
+            raise ValueError(f"arrays {sorted(names)}, expected {sorted(_ARRAYS)}")
+        for name, kind in _ARRAYS.items():
+            with archive.open(name + ".npy") as fh:
+                version = np.lib.format.read_magic(fh)
+                read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                               else np.lib.format.read_array_header_2_0)
+                shape, _, dtype = read_header(fh)
+            if dtype.kind != kind or dtype.hasobject:
+                raise ValueError(f"{name} holds {dtype}, not {kind!r} values")
+            if int(np.prod(shape, dtype=np.float64)) > MAX_ELEMENTS:
+                raise ValueError(f"{name} claims shape {shape}, over {MAX_ELEMENTS} elements")
+
+
+def _symbols(array: np.ndarray) -> np.ndarray:
+    """Symbols as the engine stores them (int16), refusing values that would wrap."""
+    info = np.iinfo(SYMBOL_DTYPE)
+    if array.size and (array.min() < info.min or array.max() > info.max):
+        raise ValueError(f"a symbol is outside {info.min}..{info.max}")
+    return array.astype(SYMBOL_DTYPE)
+
+
+def _check_rng_state(path: Path, state: Any) -> None:
+    try:
+        np.random.default_rng().bit_generator.state = state
+    except (TypeError, ValueError, KeyError) as exc:
+        raise EmotError(f"{path}: the checkpoint's RNG state is not numpy's PCG64 state "
+                        f"({_short(exc)})") from None
+
+
+def _short(exc: BaseException, limit: int = 160) -> str:
+    text = " ".join(str(exc).split())
+    return text if len(text) <= limit else text[:limit] + "…"

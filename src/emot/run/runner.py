@@ -26,7 +26,7 @@ from emot.errors import EmotError
 from emot.export import controller, logfile
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
-from emot.gep.genome import GenomeSpec, Population
+from emot.gep.genome import GenomeSpec, Population, validate
 from emot.run import checkpoint
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
@@ -152,14 +152,28 @@ def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
     config = cfg.load(folder / "config.toml")
     run = build(folder, config, (folder / "model.xml").read_text(), task, executor, workers)
     ck = checkpoint.read(folder / "checkpoint")
-    if ck.state.population.genes.shape[1:] != (run.engine.spec.n_genes,
-                                               run.engine.spec.gene_length):
-        raise EmotError(f"{folder}: the checkpoint does not fit the run's config (genome "
-                        f"shape {ck.state.population.genes.shape[1:]})")
+    _check_fits(folder, run, ck)
     _restore_log(folder, ck)
     rng = np.random.default_rng()
     rng.bit_generator.state = ck.rng_state
     return _loop(run, ck.state, rng, hooks)
+
+
+def _check_fits(folder: Path, run: Run, ck: checkpoint.Checkpoint) -> None:
+    """The checkpoint's population must be one this run's engine can take: its size, its
+    genome shapes and every symbol, Dc index and constant within the spec's ranges."""
+    pop = ck.state.population
+    where = f"{folder}: the checkpoint does not fit the run's config"
+    if pop.size != run.config.gep.population_size:
+        raise EmotError(f"{where} (population {pop.size}, config "
+                        f"{run.config.gep.population_size})")
+    try:
+        validate(run.engine.spec, pop)
+    except EmotError as exc:
+        raise EmotError(f"{where}: {exc}") from None
+    if ck.state.generation >= run.config.generations:
+        raise EmotError(f"{where} (generation {ck.state.generation} of "
+                        f"{run.config.generations}): nothing is left to evolve")
 
 
 def _restore_log(folder: Path, ck: checkpoint.Checkpoint) -> None:
