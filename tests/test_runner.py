@@ -94,7 +94,7 @@ def test_existing_folder_is_refused_and_kept(tmp_path):
     (folder / "precious.txt").write_text("keep me")
     with pytest.raises(EmotError, match="already holds a run"):
         runner.evolve(TINY, folder)
-    with pytest.raises(EmotError, match="not a run folder"):
+    with pytest.raises(EmotError, match="not an emot run folder"):
         runner.evolve(TINY, folder, force=True)
     assert (folder / "precious.txt").read_text() == "keep me"
 

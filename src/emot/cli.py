@@ -46,10 +46,15 @@ def _protect_chromosome(argv: list[str]) -> list[str]:
     return argv
 
 
+MESSAGE_LIMIT = 280  # characters: a message names the place, it does not repeat the input
+
+
 def _one_line(exc: BaseException) -> str:
     if isinstance(exc, OSError) and exc.filename is not None and exc.strerror:
-        return f"{exc.filename}: {exc.strerror}"
-    return " ".join(str(exc).split())
+        text = f"{exc.filename}: {exc.strerror}"
+    else:
+        text = " ".join(str(exc).split())
+    return text if len(text) <= MESSAGE_LIMIT else text[:MESSAGE_LIMIT - 1] + "…"
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -9,6 +9,7 @@ from pathlib import Path
 
 from emot import api
 from emot.errors import EmotError
+from emot.export.logfile import number
 from emot.run import config as cfg
 from emot.run import runner
 from emot.tasks.loader import PACKAGED
@@ -163,7 +164,7 @@ def summary(result: runner.RunResult) -> None:
           f"{sum(x['cache_hits'] for x in result.log)}")
     verdict = ("" if fit["success"] is None else
                f", success: {'yes' if fit['success'] else 'no'}")
-    print(f"best fitness: {fit['standardized']:.4f} (adjusted {fit['adjusted']:.4f})"
+    print(f"best fitness: {number(fit['standardized']):.4f} (adjusted {fit['adjusted']:.4f})"
           f"{verdict}")
     print("measures: " + ", ".join(f"{k} {v:.4g}" for k, v in fit["measures"].items()))
     if "quality" in fit:

@@ -21,6 +21,7 @@ import mujoco
 import numpy as np
 
 from emot.errors import EmotError
+from emot.export import logfile
 from emot.gep import formula
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.primitives import BY_NAME
@@ -73,22 +74,55 @@ def controller_dict(spec: GenomeSpec, character: Character, individual: Populati
 
 def write(path: Path, content: dict[str, Any]) -> None:
     tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(content, indent=1))
+    tmp.write_text(logfile.dumps(content, indent=1))
     tmp.replace(path)
 
 
 def read(path: Path) -> dict[str, Any]:
+    """A controller file, its fields checked (kinds and ranges) before anything uses them."""
     try:
         content = json.loads(Path(path).read_text())
-    except (OSError, json.JSONDecodeError) as exc:
-        raise EmotError(f"{path}: not a readable controller file ({exc})") from None
+    except (OSError, json.JSONDecodeError, RecursionError) as exc:
+        raise EmotError(f"{path}: not a readable controller file "
+                        f"({' '.join(str(exc).split())[:160]})") from None
     if not isinstance(content, dict) or content.get("format") != FORMAT:
         got = content.get("format") if isinstance(content, dict) else None
         raise EmotError(f"{path}: format {got!r}; this emot reads {FORMAT!r}")
+    _check(path, content)
     return content
 
 
+def _check(path: Path, c: dict[str, Any]) -> None:
+    def bad(field: str, what: str) -> EmotError:
+        return EmotError(f"{path}: {field} must be {what}, not {str(c.get(field))[:60]!r}")
+
+    for field in ("timestep", "duration"):
+        v = c.get(field)
+        if not isinstance(v, int | float) or isinstance(v, bool) or not 0 < v < float("inf"):
+            raise bad(field, "a positive finite number of seconds")
+    for field in ("control_interval", "frame_every"):
+        v = c.get(field, 1)
+        if not isinstance(v, int) or isinstance(v, bool) or v < 1:
+            raise bad(field, "a whole number >= 1")
+    for field in ("terminals", "functions", "output_clipping"):
+        if not isinstance(c.get(field), dict):
+            raise bad(field, "an object")
+    genes = c.get("genes")
+    if not isinstance(genes, list) or not genes or not all(
+            isinstance(g, dict) and isinstance(g.get("expression"), str)
+            and isinstance(g.get("actuator"), str) for g in genes):
+        raise bad("genes", "a list of {actuator, expression} objects")
+    for name, t in c["terminals"].items():
+        if not isinstance(t, dict) or t.get("kind") not in ("time", "sensor") or (
+                t["kind"] == "sensor" and not (isinstance(t.get("sensor"), str)
+                                               and isinstance(t.get("index"), int)
+                                               and t["index"] >= 0)):
+            raise EmotError(f"{path}: terminal {name[:40]!r} must be {{kind: time}} or "
+                            "{kind: sensor, sensor: NAME, index: >= 0}")
+
+
 T = TypeVar("T")
+MAX_EXPRESSION = 1_000_000  # characters: a head of 1000 writes under 100 000
 
 
 @dataclass(frozen=True)
@@ -110,10 +144,15 @@ def walk(text: str, functions: set[str], terminals: set[str], algebra: Algebra[T
     """An expression of the controller grammar in `algebra`: only + - *, unary -, numbers,
     terminal names (`name` or `name[i]`) and calls of the listed functions with their
     arity. Nothing is executed."""
+    shown = text if len(text) <= 80 else text[:77] + "..."
+    if len(text) > MAX_EXPRESSION:
+        raise EmotError(f"expression {shown!r} has {len(text)} characters; the limit is "
+                        f"{MAX_EXPRESSION}")
     try:
         tree = ast.parse(text, mode="eval").body
-    except SyntaxError as exc:
-        raise EmotError(f"expression {text!r} is not valid: {exc.msg}") from None
+    except (SyntaxError, RecursionError, MemoryError) as exc:
+        why = exc.msg if isinstance(exc, SyntaxError) else "it nests too deep"
+        raise EmotError(f"expression {shown!r} is not valid: {why}") from None
 
     def node(n: ast.AST) -> T:
         if (isinstance(n, ast.Constant) and isinstance(n.value, int | float)
@@ -122,7 +161,8 @@ def walk(text: str, functions: set[str], terminals: set[str], algebra: Algebra[T
         if isinstance(n, ast.Name | ast.Subscript):
             name = ast.unparse(n)
             if name not in terminals:
-                raise EmotError(f"expression {text!r} reads {name!r}, which is not a terminal")
+                raise EmotError(f"expression {shown!r} reads {name[:60]!r}, which is not a "
+                                "terminal")
             return algebra.terminal(name)
         if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub):
             return algebra.negate(node(n.operand))
@@ -132,9 +172,12 @@ def walk(text: str, functions: set[str], terminals: set[str], algebra: Algebra[T
                 and n.func.id in functions and not n.keywords
                 and len(n.args) == BY_NAME[n.func.id].arity):
             return algebra.call(n.func.id, [node(a) for a in n.args])
-        raise EmotError(f"expression {text!r}: {ast.unparse(n)!r} is not allowed")
+        raise EmotError(f"expression {shown!r}: {ast.unparse(n)[:60]!r} is not allowed")
 
-    return node(tree)
+    try:
+        return node(tree)
+    except RecursionError:
+        raise EmotError(f"expression {shown!r} nests too deep to read") from None
 
 
 Expr = Callable[[dict[str, float]], float]
@@ -160,6 +203,15 @@ def parse_expression(text: str, functions: set[str], terminals: set[str]) -> Exp
     return walk(text, functions, terminals, CLOSURES)
 
 
+def _clip(clipping: dict[str, Any], actuator: str) -> list[float]:
+    lohi = clipping.get(actuator)
+    if not (isinstance(lohi, list) and len(lohi) == 2 and all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in lohi)
+            and lohi[0] <= lohi[1]):
+        raise EmotError(f"output_clipping of {actuator[:60]!r} must be [low, high]")
+    return lohi
+
+
 class PortableController:
     """A controller built from a `best.json` alone, driving plain MuJoCo data."""
 
@@ -169,18 +221,28 @@ class PortableController:
             raise EmotError(f"controller uses functions this emot lacks: {sorted(unknown)}")
         self.terminals = content["terminals"]
         names = set(self.terminals)
-        self.genes = [(mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, g["actuator"]),
+        self.genes = [(self._actuator(model, g["actuator"]),
                        parse_expression(g["expression"], set(content["functions"]), names))
                       for g in content["genes"]]
-        self.clip = {g["actuator"]: content["output_clipping"][g["actuator"]]
+        self.clip = {g["actuator"]: _clip(content["output_clipping"], g["actuator"])
                      for g in content["genes"]}
         self.addresses = {}
         for name, t in self.terminals.items():
             if t["kind"] == "sensor":
                 sid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SENSOR, t["sensor"])
                 if sid < 0:
-                    raise EmotError(f"the model has no sensor {t['sensor']!r}")
+                    raise EmotError(f"the model has no sensor {t['sensor'][:60]!r}")
+                if t["index"] >= model.sensor_dim[sid]:
+                    raise EmotError(f"terminal {name[:40]!r}: sensor {t['sensor']!r} has "
+                                    f"{model.sensor_dim[sid]} channels, not {t['index'] + 1}")
                 self.addresses[name] = int(model.sensor_adr[sid]) + int(t["index"])
+
+    @staticmethod
+    def _actuator(model: mujoco.MjModel, name: str) -> int:
+        index = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, name)
+        if index < 0:
+            raise EmotError(f"the model has no actuator {name[:60]!r}")
+        return index
 
     def control(self, data: mujoco.MjData) -> None:
         """Read the terminals from `data`, write the clipped outputs to `data.ctrl`."""

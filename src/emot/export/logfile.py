@@ -3,10 +3,43 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Any
 
 from emot.errors import EmotError
+
+
+def strict(value: Any) -> Any:
+    """`value` with every non-finite float as null: JSON proper (JSON.parse, jq and every
+    other reader refuse Python's Infinity and NaN)."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {k: strict(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [strict(v) for v in value]
+    return value
+
+
+def number(value: Any) -> float:
+    """A number written by `strict`: null (a failed simulation's fitness) reads as inf."""
+    return float("inf") if value is None else float(value)
+
+
+def dumps(value: Any, **options: Any) -> str:
+    return json.dumps(strict(value), allow_nan=False, **options)
+
+
+def append(path: Path, line: dict[str, Any]) -> None:
+    with open(path, "a") as fh:
+        fh.write(dumps(line) + "\n")
+
+
+def write(path: Path, lines: list[dict[str, Any]]) -> None:
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text("".join(dumps(x) + "\n" for x in lines))
+    tmp.replace(path)
 
 
 def read(path: Path) -> list[dict[str, Any]]:

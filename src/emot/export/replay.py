@@ -15,6 +15,8 @@ from emot.errors import EmotError
 from emot.export import controller
 from emot.sim.plain_loop import plain_loop
 
+MAX_BYTES = 4 * 2**30  # a replay's recorded frames (a 20 s run records about 20 MB)
+
 
 def simulate(run: Path) -> dict[str, np.ndarray]:
     """time, qpos, qvel, xpos, xquat, sensordata `[F, ...]`, one frame every `frame_every`
@@ -26,7 +28,14 @@ def simulate(run: Path) -> dict[str, np.ndarray]:
     except ValueError as exc:
         raise EmotError(f"{run / content['model']}: {' '.join(str(exc).split())}") from None
     ctl = controller.PortableController(content, model)
-    return plain_loop(model, ctl.control, round(content["duration"] / content["timestep"]),
+    steps = round(content["duration"] / content["timestep"])
+    frames = steps // int(content.get("frame_every", 1)) + 1
+    size = frames * (model.nq + model.nv + 7 * model.nbody + model.nsensordata) * 8
+    if size > MAX_BYTES:
+        raise EmotError(f"{run / 'best.json'}: duration {content['duration']:g} s would record "
+                        f"{size / 2**30:.3g} GiB of frames; the limit is "
+                        f"{MAX_BYTES / 2**30:g} GiB")
+    return plain_loop(model, ctl.control, steps,
                       ("qpos", "qvel", "xpos", "xquat", "sensordata"),
                       int(content.get("frame_every", 1)), int(content["control_interval"]))
 

@@ -73,7 +73,8 @@ def fitness_chart(log: list[dict[str, Any]], width: int = 480, height: int = 260
                  f'fill="#2b6cb0">mean</text></svg>')
     parts.append("<p>Adjusted fitness 1 / (1 + standardized): 1 is ideal. Standardized "
                  "fitness (lower is better) of the best: "
-                 f"{log[0]['best']:.4g} at generation {gens[0]}, {log[-1]['best']:.4g} at "
+                 f"{logfile.number(log[0]['best']):.4g} at generation {gens[0]}, "
+                 f"{logfile.number(log[-1]['best']):.4g} at "
                  f"{gens[-1]}.</p>")
     return "".join(parts)
 
@@ -197,7 +198,7 @@ def render(run: Path, fps: float = 30.0) -> str:
     verdict = ("" if success is None else
                f'<span class="{"ok" if success else "no"}">'
                f'{"success" if success else "not a success"}</span>')
-    metrics = _table([("standardized fitness", f"{fit['standardized']:.5g}"),
+    metrics = _table([("standardized fitness", f"{logfile.number(fit['standardized']):.5g}"),
                       ("adjusted fitness", f"{fit['adjusted']:.5g}"),
                       ("verdict", verdict or "no success test")]
                      + [(k, f"{v:.5g}") for k, v in fit["measures"].items()]

@@ -75,7 +75,18 @@ RATE_FIELDS = Rates._fields
 
 
 def check_config(c: GepConfig) -> None:
-    """Raise ValueError with one line saying what is out of range."""
+    """Raise EmotError with one line saying what is out of range."""
+    for name in ("population_size", "tournament_size", "elites"):
+        value = getattr(c, name)
+        if not isinstance(value, int | np.integer) or isinstance(value, bool):
+            raise EmotError(f"{name} must be a whole number, not {value!r}")
+    for name in (*RATE_FIELDS, "tuning_scale"):
+        value = getattr(c, name)
+        if not isinstance(value, int | float | np.floating) or isinstance(value, bool):
+            raise EmotError(f"{name} must be a number, not {value!r}")
+    if not all(isinstance(v, int | np.integer) and not isinstance(v, bool)
+               for v in c.transposition_lengths):
+        raise EmotError("transposition lengths must be positive integers, e.g. 1,2,3")
     if c.population_size < 2:
         raise EmotError(f"population size must be at least 2, not {c.population_size}")
     if c.selection not in SELECTIONS:

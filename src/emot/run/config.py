@@ -11,6 +11,7 @@ from the task and the character's model.
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -53,6 +54,18 @@ class RunConfig:
 
 
 def check(c: RunConfig) -> None:
+    for name in ("seed", "generations", "head", "constants", "frame_every", "control_interval",
+                 "threads"):
+        value = getattr(c, name)
+        if not isinstance(value, int) or isinstance(value, bool):
+            raise EmotError(f"{name} must be a whole number, not {value!r}")
+    for name in ("duration", "function_probability", "stop_fitness"):
+        value = getattr(c, name)
+        if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(
+                value):
+            raise EmotError(f"{name} must be a finite number, not {value!r}")
+    if c.seed < 0:
+        raise EmotError(f"seed must be >= 0, not {c.seed}")
     if c.generations < 1:
         raise EmotError(f"generations must be at least 1, not {c.generations}")
     if c.duration < 0:

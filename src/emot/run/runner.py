@@ -11,7 +11,7 @@ the population still to be evaluated, so resuming continues exactly where the ru
 
 from __future__ import annotations
 
-import json
+import os
 import shutil
 import time
 from collections.abc import Callable
@@ -75,7 +75,7 @@ class RunResult:
 
     @property
     def best_fitness(self) -> float:
-        return float(self.best["fitness"]["standardized"])
+        return logfile.number(self.best["fitness"]["standardized"])
 
 
 def default_folder(config: cfg.RunConfig) -> Path:
@@ -101,26 +101,97 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
         raise EmotError(f"duration {duration} s is shorter than one timestep")
     sim = Simulation(n_steps, config.frame_every or task.frame_every,
                      config.control_interval or task.control_interval, config.threads)
+    _check_memory(config, task, character, sim)
     return Run(folder, config, task, character, Engine(spec, config.gep), sim, executor,
                workers, given)
 
 
-def prepare_folder(folder: Path, force: bool) -> None:
+def _check_memory(config: cfg.RunConfig, task: Task, character: Character,
+                  sim: Simulation) -> None:
+    """Refuse, before allocating anything, a run whose one generation of recorded frames
+    would not fit in half this machine's memory."""
+    m = character.model
+    widths = {"sensordata": m.nsensordata, "qpos": m.nq, "qvel": m.nv, "xpos": 3 * m.nbody,
+              "xquat": 4 * m.nbody, "ctrl": m.nu}
+    width = sum(widths.get(f, m.nq) for f in task.record) + 1
+    frames = sim.n_steps // sim.frame_every + 1
+    sims = config.gep.population_size * len(task.scenarios)
+    need = float(sims) * frames * width * 8
+    limit = _memory_limit()
+    if need > limit:
+        raise EmotError(
+            f"one generation would record {need / 2**30:.3g} GiB ({sims} simulations x "
+            f"{frames} frames x {width} values); the limit is {limit / 2**30:.3g} GiB (half "
+            "this machine's memory): lower the duration or the population")
+
+
+def _memory_limit() -> float:
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2
+    except (ValueError, OSError, AttributeError):
+        return 8 * 2**30
+
+
+MARKER = ".emot-run"  # written into every run folder: what --force may replace
+_LAYOUT = ("config.toml", "model.xml", "log.jsonl", "checkpoint")  # runs before the marker
+
+
+def is_run_folder(folder: Path) -> bool:
+    return (folder / MARKER).exists() or all((folder / n).exists() for n in _LAYOUT)
+
+
+def prepare_folder(folder: Path, force: bool) -> FolderLock:
+    """An empty run folder, locked for this process (the lock is returned). `force`
+    replaces an existing run folder, never any other folder, never one being written."""
     if folder.exists() and any(folder.iterdir()):
         if not force:
             raise EmotError(f"{folder} already holds a run; use `emot resume {folder}` to "
                             "continue it, --force to replace it, or --out for a new folder")
-        if not (folder / "config.toml").exists():
-            raise EmotError(f"{folder} is not empty and is not a run folder; --force only "
-                            "replaces run folders")
-        shutil.rmtree(folder)
+        if not is_run_folder(folder):
+            raise EmotError(f"{folder} is not empty and is not an emot run folder (no "
+                            f"{MARKER}); --force only replaces run folders")
+        with FolderLock(folder):  # refuses a folder another process is writing
+            shutil.rmtree(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
-        probe = folder / ".write-test"
-        probe.write_text("")
-        probe.unlink()
+        (folder / MARKER).write_text("an emot run folder: `emot evolve --force` may replace "
+                                     "it\n")
     except OSError as exc:
         raise EmotError(f"cannot write to {folder}: {exc.strerror}") from None
+    return FolderLock(folder).acquire()
+
+
+class FolderLock:
+    """An exclusive lock on a run folder (flock on `.lock` inside it) while a process
+    writes the run; a second process is refused instead of interleaving the log."""
+
+    def __init__(self, folder: Path):
+        self.path = Path(folder) / ".lock"
+        self.fd: int | None = None
+
+    def acquire(self) -> FolderLock:
+        import fcntl
+
+        self.fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            os.close(self.fd)
+            self.fd = None
+            raise EmotError(f"{self.path.parent} is being written by another emot process; "
+                            "wait for it to end, or use another --out") from None
+        return self
+
+    def release(self) -> None:
+        if self.fd is not None:
+            os.close(self.fd)  # closing the descriptor releases the flock
+            self.fd = None
+
+    def __enter__(self) -> FolderLock:
+        return self.acquire()
+
+    def __exit__(self, *exc: object) -> None:
+        self.release()
 
 
 def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
@@ -132,15 +203,18 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
     folder = Path(folder)
     # fail on bad input before touching the folder
     run = build(folder, config, task=task, executor=executor, workers=workers)
-    prepare_folder(folder, force)
-    (folder / "config.toml").write_text(cfg.dumps(config))
-    (folder / "model.xml").write_text(run.character.xml)
-    (folder / "log.jsonl").write_text("")
-    rng = np.random.default_rng(config.seed)
-    state = run.engine.init(rng)
-    checkpoint.write(folder / "checkpoint", checkpoint.Checkpoint(
-        state, rng.bit_generator.state, None))
-    return _loop(run, state, rng, hooks)
+    lock = prepare_folder(folder, force)
+    try:
+        (folder / "config.toml").write_text(cfg.dumps(config))
+        (folder / "model.xml").write_text(run.character.xml)
+        (folder / "log.jsonl").write_text("")
+        rng = np.random.default_rng(config.seed)
+        state = run.engine.init(rng)
+        checkpoint.write(folder / "checkpoint", checkpoint.Checkpoint(
+            state, rng.bit_generator.state, None))
+        return _loop(run, state, rng, hooks)
+    finally:
+        lock.release()
 
 
 def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
@@ -153,10 +227,11 @@ def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
     run = build(folder, config, (folder / "model.xml").read_text(), task, executor, workers)
     ck = checkpoint.read(folder / "checkpoint")
     _check_fits(folder, run, ck)
-    _restore_log(folder, ck)
-    rng = np.random.default_rng()
-    rng.bit_generator.state = ck.rng_state
-    return _loop(run, ck.state, rng, hooks)
+    with FolderLock(folder):
+        _restore_log(folder, ck)
+        rng = np.random.default_rng()
+        rng.bit_generator.state = ck.rng_state
+        return _loop(run, ck.state, rng, hooks)
 
 
 def _check_fits(folder: Path, run: Run, ck: checkpoint.Checkpoint) -> None:
@@ -183,7 +258,7 @@ def _restore_log(folder: Path, ck: checkpoint.Checkpoint) -> None:
     kept = [x for x in lines if x["generation"] < ck.state.generation]
     if ck.last_log is not None and (not kept or kept[-1]["generation"] < ck.state.generation):
         kept.append(ck.last_log)
-    path.write_text("".join(json.dumps(x) + "\n" for x in kept))
+    logfile.write(path, kept)
 
 
 def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook, ...]
@@ -214,8 +289,7 @@ def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook
 
 
 def _append_log(folder: Path, line: dict[str, Any]) -> None:
-    with open(folder / "log.jsonl", "a") as fh:
-        fh.write(json.dumps(line) + "\n")
+    logfile.append(folder / "log.jsonl", line)
 
 
 def log_line(run: Run, context: Context, ev: Evaluation, wall: float) -> dict[str, Any]:

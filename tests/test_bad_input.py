@@ -1,0 +1,127 @@
+"""#14, round two: bad input is one line and exit 2; nothing the user had is lost."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from emot.errors import EmotError
+from emot.run import config as cfg
+from emot.run import runner
+
+QUICK = ["--population", "6", "--generations", "2", "--duration", "0.3", "--quiet",
+         "--no-video", "--no-glb", "--no-report"]
+
+
+def emot(*args):
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", *map(str, args)],
+                          capture_output=True, text=True)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def one_line(code: int, err: str) -> str:
+    assert code == 2, err
+    assert len(err.strip().splitlines()) == 1 and len(err) < 300, err
+    return err
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("runs") / "keep"
+    code, _, err = emot("evolve", "jumper", *QUICK, "--out", folder)
+    assert code == 0, err
+    return folder
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--seed", "-1"], "seed must be >= 0"),
+    (["--duration", "inf"], "finite number"),
+    (["--duration", "1e9"], "would record"),
+    (["--population", "10000000"], "would record"),
+])
+def test_force_validates_everything_before_deleting(finished, args, message):
+    before = (finished / "best.json").read_text()
+    code, _, err = emot("evolve", "jumper", *QUICK, *args, "--force", "--out", finished)
+    assert message in one_line(code, err)
+    assert (finished / "best.json").read_text() == before
+
+
+def test_force_replaces_only_run_folders(tmp_path):
+    site = tmp_path / "site"
+    (site / "content").mkdir(parents=True)
+    (site / "config.toml").write_text("title = 'my blog'\n")
+    (site / "content" / "p1.md").write_text("precious")
+    code, _, err = emot("evolve", "jumper", *QUICK, "--force", "--out", site)
+    assert "not an emot run folder" in one_line(code, err)
+    assert (site / "content" / "p1.md").read_text() == "precious"
+
+
+def test_a_folder_being_written_is_refused(tmp_path):
+    folder = tmp_path / "run"
+    config = cfg.replace(cfg.RunConfig(), generations=2, duration=0.2, gep_population_size=6)
+    seen = []
+
+    def meanwhile(line):
+        if not seen:
+            with pytest.raises(EmotError, match="being written by another emot process"):
+                runner.evolve(config, folder, force=True)
+            seen.append(line["generation"])
+
+    result = runner.evolve(config, folder, hooks=(meanwhile,))
+    assert seen == [1] and result.finished
+    assert (folder / "best.json").exists()
+
+
+def test_controller_files_are_strict_json(tmp_path):
+    """A run whose every fitness is infinite (its task says so) still writes JSON proper."""
+    import dataclasses
+
+    import numpy as np
+
+    from emot.tasks.loader import load_task
+
+    task = dataclasses.replace(load_task("jumper"), score=lambda m, c: np.full(
+        m["distance"].shape, np.inf), success=None)
+    folder = tmp_path / "run"
+    result = runner.evolve(cfg.replace(cfg.RunConfig(), generations=1, duration=0.2,
+                                       gep_population_size=6), folder, task=task)
+    assert result.best["fitness"]["standardized"] == float("inf")  # in memory
+
+    def refuse(name):
+        raise AssertionError(f"{name} written")
+
+    best = json.loads((folder / "best.json").read_text(), parse_constant=refuse)
+    assert best["fitness"]["standardized"] is None
+    for line in (folder / "log.jsonl").read_text().splitlines():
+        assert json.loads(line, parse_constant=refuse)["best"] is None
+
+
+def edit_best(folder, tmp_path, change):
+    copy = tmp_path / "copy"
+    subprocess.run(["cp", "-r", str(folder), str(copy)], check=True)
+    best = json.loads((copy / "best.json").read_text())
+    change(best)
+    (copy / "best.json").write_text(json.dumps(best))
+    return copy
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    (lambda b: b.update(timestep=0), "timestep must be a positive"),
+    (lambda b: b.update(duration=float("inf")), "duration must be a positive"),
+    (lambda b: b.update(control_interval=0), "control_interval must be a whole number"),
+    (lambda b: b.update(genes=[]), "genes must be a list"),
+    (lambda b: b["genes"][0].update(expression=5), "genes must be a list"),
+    (lambda b: b["genes"][0].update(actuator="nope"), "no actuator 'nope'"),
+    (lambda b: b["genes"][0].update(expression="add(t)"), "is not allowed"),
+    (lambda b: b["terminals"].update({"t": {"kind": "bogus"}}), "must be {kind: time}"),
+    (lambda b: next(t for t in b["terminals"].values() if t["kind"] == "sensor").update(
+        index=9999), "channels, not 10000"),
+    (lambda b: b.update(duration=1e9), "would record"),
+])
+def test_a_damaged_controller_file_is_named_on_replay(finished, tmp_path, change, message):
+    copy = edit_best(finished, tmp_path, change)
+    before = (copy / "trajectory.npz").read_bytes()
+    code, _, err = emot("replay", copy, "--formats", "")
+    assert message in one_line(code, err)
+    assert (copy / "trajectory.npz").read_bytes() == before
