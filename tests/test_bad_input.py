@@ -125,3 +125,65 @@ def test_a_damaged_controller_file_is_named_on_replay(finished, tmp_path, change
     code, _, err = emot("replay", copy, "--formats", "")
     assert message in one_line(code, err)
     assert (copy / "trajectory.npz").read_bytes() == before
+
+
+@pytest.mark.parametrize(("toml", "message"), [
+    ('seed = "abc"', "seed must be a whole number"),
+    ("seed = 1.5", "seed must be a whole number"),
+    ("gep = 5", "gep must be a table"),
+    ("[gep]\npopulation_size = 20.5", "population_size must be a whole number"),
+    ("constants = 100000000", "the limits are"),
+    ("head = " + "[" * 100_000 + "]" * 100_000, "nests too deep"),
+])
+def test_bad_settings_in_a_config_file(tmp_path, toml, message):
+    (tmp_path / "c.toml").write_text(toml)
+    code, _, err = emot("evolve", "--config", tmp_path / "c.toml", "--quiet", "--out",
+                        tmp_path / "r")
+    assert message in one_line(code, err)
+    assert not (tmp_path / "r").exists()
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["--workers", "0"], "--workers must be at least 1"),
+    (["--resume", "--generations", "10", "--seed", "9"], "drop --generations, --seed"),
+])
+def test_flags_are_never_silently_ignored(finished, args, message):
+    code, _, err = emot("evolve", "jumper", "--quiet", "--out", finished, *args)
+    assert message in one_line(code, err)
+
+
+def test_a_torn_last_log_line_does_not_block_resume(tmp_path):
+    folder = tmp_path / "run"
+    config = cfg.replace(cfg.RunConfig(), generations=3, duration=0.2, gep_population_size=6)
+
+    def stop(line):
+        if line["generation"] == 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(config, folder, hooks=(stop,))
+    log = folder / "log.jsonl"
+    log.write_text(log.read_text()[:-40])  # the kill cut the last line short
+    result = runner.resume(folder)
+    assert [x["generation"] for x in result.log] == [1, 2, 3]
+
+
+@pytest.mark.parametrize(("csv", "message"), [
+    ("x,y\n1,2\nnan,3\n", "line 3: a value is not finite"),
+    ("x,y\n1,inf\n", "line 2: a value is not finite"),
+    (",".join(f"c{i}" for i in range(40_000)) + ",y\n" + ",".join(["1"] * 40_001) + "\n",
+     "do not fit the genome's int16 symbols"),
+])
+def test_bad_regression_data(tmp_path, csv, message):
+    (tmp_path / "d.csv").write_text(csv)
+    code, _, err = emot("regress", tmp_path / "d.csv", "--target", "y", "--runs", "1",
+                        "--generations", "1")
+    assert message in one_line(code, err)
+
+
+def test_a_byte_order_mark_is_not_part_of_a_column_name(tmp_path):
+    (tmp_path / "d.csv").write_text("\ufeffx,y\n1,2\n2,4\n3,6\n", encoding="utf-8")
+    code, out, err = emot("regress", tmp_path / "d.csv", "--target", "y", "--runs", "1",
+                          "--generations", "2", "--json")
+    assert code == 0, err
+    assert "\ufeff" not in out

@@ -69,6 +69,7 @@ def evolve(args: argparse.Namespace) -> int:
         config = cfg.replace(config, threads=max(1, default_threads() // args.workers))
     out = Path(args.out or runner.default_folder(config))
     if args.resume:  # the very path of `emot resume`: the folder's own config decides
+        _refuse_settings_with_resume(args)
         return _resume(out, args)
     with _executor(args) as (executor, workers):
         try:
@@ -77,6 +78,16 @@ def evolve(args: argparse.Namespace) -> int:
         except KeyboardInterrupt:
             return _interrupted(out)
     return _finish(result, args)
+
+
+def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
+    """--resume continues the run as configured: a setting beside it would be ignored."""
+    names = ("population", "generations", "head", "seed", "duration", "threads", "config",
+             "task", "no_cache", "force")
+    given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
+    if given:
+        raise EmotError(f"--resume continues the run as its config.toml says; drop "
+                        f"{', '.join(given)} (or start a new run with --out)")
 
 
 def resume(args: argparse.Namespace) -> int:
@@ -120,6 +131,8 @@ def _artifacts(folder: Path, args: argparse.Namespace, missing_only: bool = Fals
 def _executor(args: argparse.Namespace):
     """(A Dask client's executor, its number of workers) for --dask ADDRESS or --workers N,
     else (None, 0): local."""
+    if args.workers is not None and args.workers < 1:
+        raise EmotError(f"--workers must be at least 1, not {args.workers}")
     if not args.dask and not args.workers:
         yield None, 0
         return
@@ -149,8 +162,12 @@ def _executor(args: argparse.Namespace):
 
 
 def _interrupted(folder: Path) -> int:
-    print(f"emot: interrupted; the last checkpoint is intact: emot resume {folder}",
-          file=sys.stderr)
+    if (folder / "checkpoint").exists():
+        print(f"emot: interrupted; the last checkpoint is intact: emot resume {folder}",
+              file=sys.stderr)
+    else:
+        print("emot: interrupted before the run started; nothing was written",
+              file=sys.stderr)
     return 130
 
 

@@ -187,7 +187,7 @@ def _add_regress(sub: argparse._SubParsersAction) -> None:
 
 def read_cases(path: Path, target: str) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
     """Terminal names, cases `[N, C]` and targets `[N]` from a CSV with a header."""
-    with path.open(newline="") as fh:
+    with path.open(newline="", encoding="utf-8-sig") as fh:  # -sig: a BOM is not a name
         rows = list(csv.reader(fh))
     if len(rows) < 2:
         raise EmotError(f"{path}: needs a header row and at least one data row")
@@ -200,6 +200,9 @@ def read_cases(path: Path, target: str) -> tuple[tuple[str, ...], np.ndarray, np
         raise EmotError(f"{path}: a value is not a number ({exc})") from None
     if data.ndim != 2 or data.shape[1] != len(header):
         raise EmotError(f"{path}: every row must have {len(header)} values")
+    if not np.isfinite(data).all():
+        row = int(np.flatnonzero(~np.isfinite(data).all(axis=1))[0]) + 2
+        raise EmotError(f"{path}, line {row}: a value is not finite (nan or inf)")
     k = header.index(target)
     names = tuple(h for i, h in enumerate(header) if i != k)
     if not names:

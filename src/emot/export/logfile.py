@@ -42,18 +42,22 @@ def write(path: Path, lines: list[dict[str, Any]]) -> None:
     tmp.replace(path)
 
 
-def read(path: Path) -> list[dict[str, Any]]:
-    """Every line of a log, in order; [] when there is none yet."""
+def read(path: Path, torn_tail: bool = False) -> list[dict[str, Any]]:
+    """Every line of a log, in order; [] when there is none yet. With `torn_tail`, a last
+    line cut short (a kill while it was appended) is dropped instead of refused."""
     path = Path(path)
     if not path.exists():
         return []
     lines = []
-    for number, line in enumerate(path.read_text().splitlines(), 1):
+    rows = path.read_text().splitlines()
+    for number, line in enumerate(rows, 1):
         if not line.strip():
             continue
         try:
             entry = json.loads(line)
         except json.JSONDecodeError as exc:
+            if torn_tail and number == len(rows):
+                break
             raise EmotError(f"{path}, line {number}: not JSON ({exc.msg}); the run folder "
                             "is damaged") from None
         if not isinstance(entry, dict) or not isinstance(entry.get("generation"), int):

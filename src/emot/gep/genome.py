@@ -17,6 +17,8 @@ from emot.errors import EmotError
 from emot.gep.primitives import Primitive, resolve
 
 SYMBOL_DTYPE = np.int16
+MAX_HEAD = 10_000  # far past any useful gene (Ferreira uses 5-20; the paper 10)
+MAX_CONSTANTS = 10_000  # Dc symbols are int16 too; GEP-RNC uses about 10
 CONSTANT_MARKER = "?"
 
 
@@ -123,6 +125,13 @@ def _check_spec(spec: GenomeSpec) -> None:
         raise EmotError(f"constant range {lo}..{hi} is empty; write it as LOW,HIGH")
     if spec.function_probability is not None and not 0.0 <= spec.function_probability <= 1.0:
         raise EmotError("function_probability must be within [0, 1]")
+    if spec.n_symbols > np.iinfo(SYMBOL_DTYPE).max:
+        raise EmotError(f"{spec.n_symbols} symbols (functions + terminals + '?') do not fit "
+                        f"the genome's int16 symbols; use at most "
+                        f"{np.iinfo(SYMBOL_DTYPE).max - spec.n_functions - 1} terminals")
+    if spec.n_constants > MAX_CONSTANTS or spec.head > MAX_HEAD:
+        raise EmotError(f"head {spec.head} and {spec.n_constants} constants per gene: the "
+                        f"limits are head {MAX_HEAD} and {MAX_CONSTANTS} constants")
 
 
 @dataclass(frozen=True)

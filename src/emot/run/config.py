@@ -96,7 +96,11 @@ def _fields(cls: type) -> set[str]:
 
 def from_dict(data: dict[str, Any], origin: str = "config") -> RunConfig:
     data = dict(data)
-    gep = dict(data.pop("gep", {}))
+    gep = data.pop("gep", {})
+    if not isinstance(gep, dict):
+        raise EmotError(f"{origin}: gep must be a table ([gep] with its settings), not "
+                        f"{str(gep)[:40]!r}")
+    gep = dict(gep)
     for name, keys, cls in (("", data, RunConfig), ("gep.", gep, GepConfig)):
         unknown = sorted(set(keys) - _fields(cls))
         if unknown:
@@ -115,6 +119,8 @@ def dumps(c: RunConfig) -> str:
 def loads(text: str, origin: str = "config") -> RunConfig:
     try:
         data = tomllib.loads(text)
+    except RecursionError:
+        raise EmotError(f"{origin}: nests too deep to be a config") from None
     except tomllib.TOMLDecodeError as exc:
         raise EmotError(f"{origin}: not valid TOML: {exc}") from None
     return from_dict(data, origin)

@@ -254,7 +254,7 @@ def _check_fits(folder: Path, run: Run, ck: checkpoint.Checkpoint) -> None:
 def _restore_log(folder: Path, ck: checkpoint.Checkpoint) -> None:
     """Keep the log lines the checkpoint covers (a kill may leave one more or one fewer)."""
     path = folder / "log.jsonl"
-    lines = logfile.read(path)
+    lines = logfile.read(path, torn_tail=True)  # a kill may cut the last line short
     kept = [x for x in lines if x["generation"] < ck.state.generation]
     if ck.last_log is not None and (not kept or kept[-1]["generation"] < ck.state.generation):
         kept.append(ck.last_log)
@@ -358,7 +358,8 @@ def _mean_measures(ev: Evaluation, i: int) -> dict[str, np.ndarray]:
 
 
 def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
-    """Write best.json and trajectory.npz; return the result."""
+    """Write trajectory.npz, then best.json (last: its presence means "finished", so a
+    kill between the two leaves a run that resume continues); return the result."""
     measures = {k: float(v) for k, v in _mean_measures(ev, index).items()}
     success = run.task.success(_mean_measures(ev, index)) if run.task.success else None
     trace = best_motion(run, best)
@@ -370,8 +371,8 @@ def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
     content = controller.controller_dict(
         run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
         run.sim.control_interval, run.duration, fitness, run.sim.frame_every)
-    controller.write(run.folder / "best.json", content)
     write_trajectory(run, trace)
+    controller.write(run.folder / "best.json", content)
     log = logfile.read(run.folder / "log.jsonl")
     return RunResult(run.folder, content, log)
 
