@@ -120,7 +120,7 @@ def _symbols(array: np.ndarray) -> np.ndarray:
 def _check_rng_state(path: Path, state: Any) -> None:
     try:
         np.random.default_rng().bit_generator.state = state
-    except (TypeError, ValueError, KeyError) as exc:
+    except (TypeError, ValueError, KeyError, OverflowError) as exc:
         raise EmotError(f"{path}: the checkpoint's RNG state is not numpy's PCG64 state "
                         f"({_short(exc)})") from None
 

@@ -48,12 +48,28 @@ class RunConfig:
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
+        if isinstance(self.functions, str) or not isinstance(self.functions, list | tuple):
+            raise EmotError(f"functions must be a list of names, not {self.functions!r}")
         object.__setattr__(self, "functions", tuple(self.functions))
-        object.__setattr__(self, "constant_range", tuple(float(v) for v in self.constant_range))
+        lohi = self.constant_range
+        if (not isinstance(lohi, list | tuple) or len(lohi) != 2 or not all(
+                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+                for v in lohi)):
+            raise EmotError(f"constant_range must be [low, high], two finite numbers, not "
+                            f"{str(lohi)[:40]}")
+        object.__setattr__(self, "constant_range", tuple(float(v) for v in lohi))
         check(self)
 
 
 def check(c: RunConfig) -> None:
+    for name in ("task", "character"):
+        if not isinstance(getattr(c, name), str):
+            raise EmotError(f"{name} must be a string, not {str(getattr(c, name))[:40]!r}")
+    if not c.functions or not all(isinstance(f, str) for f in c.functions):
+        raise EmotError(f"functions must be a list of names, e.g. [\"add\", \"mul\"], not "
+                        f"{str(list(c.functions))[:60]}")
+    if not isinstance(c.cache, bool):
+        raise EmotError(f"cache must be true or false, not {c.cache!r}")
     for name in ("seed", "generations", "head", "constants", "frame_every", "control_interval",
                  "threads"):
         value = getattr(c, name)
