@@ -125,7 +125,32 @@ def test_replay_from_the_controller_file_alone(run, tmp_path):
     copy.mkdir()
     for name in ("model.xml", "best.json", "trajectory.npz"):
         shutil.copy(run / name, copy / name)
-    assert replay(copy) is True
+    assert replay(copy).same
+
+
+def test_replay_that_differs_never_overwrites(run, tmp_path):
+    """#14: a replay that does not reproduce trajectory.npz is kept beside it."""
+    import json
+    import subprocess
+    import sys
+
+    copy = tmp_path / "run"
+    shutil.copytree(run, copy)
+    best = json.loads((copy / "best.json").read_text())
+    best["genes"][0]["expression"] = "3.0"  # another controller: another motion
+    (copy / "best.json").write_text(json.dumps(best))
+    before = {p.name: p.read_bytes() for p in copy.iterdir() if p.is_file()}
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", "replay", str(copy)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 1 and "differs from trajectory.npz" in proc.stdout, proc.stderr
+    assert {p.name: p.read_bytes() for p in copy.iterdir() if p.is_file()
+            and p.name != "replay.npz"} == before
+    assert (copy / "replay.npz").exists()
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", "export", str(copy), "--format",
+                           "bvh", "--out", str(copy / "best.json")], capture_output=True,
+                          text=True)
+    assert proc.returncode == 2 and "exists; give --force" in proc.stderr
+    assert (copy / "best.json").read_bytes() == before["best.json"]
 
 
 def test_report_in_headless_chromium(run):

@@ -16,16 +16,21 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ex.add_argument("--out", type=Path, help="output file (default: RUN/best.FORMAT)")
     ex.add_argument("--fps", type=float, help="frames per second (video 30, glb 50, bvh 30)")
     ex.add_argument("--size", help="video size WIDTHxHEIGHT (default 640x480)")
+    ex.add_argument("--force", action="store_true", help="replace an existing --out file")
     ex.set_defaults(handler=export_command)
     rp = sub.add_parser("report", help="write RUN/report.html (opens offline)")
     rp.add_argument("run", type=Path)
     rp.add_argument("--out", type=Path)
+    rp.add_argument("--force", action="store_true", help="replace an existing --out file")
     rp.set_defaults(handler=report_command)
     rl = sub.add_parser("replay", help="re-simulate RUN from model.xml and best.json alone "
-                        "and regenerate its artifacts")
+                        "and check it against trajectory.npz")
     rl.add_argument("run", type=Path)
     rl.add_argument("--formats", default=",".join(DEFAULT),
-                    help=f"artifacts to regenerate (default {','.join(DEFAULT)}; '' for none)")
+                    help=f"artifacts to write when missing (default {','.join(DEFAULT)}; '' "
+                    "for none)")
+    rl.add_argument("--force", action="store_true", help="replace trajectory.npz by the "
+                    "replay and regenerate the artifacts, even when they exist")
     rl.set_defaults(handler=replay_command)
 
 
@@ -47,21 +52,37 @@ def _options(args: argparse.Namespace) -> dict:
     return options
 
 
+def _refuse_existing(path: Path | None, force: bool) -> None:
+    if path is not None and path.exists() and not force:
+        raise EmotError(f"{path} exists; give --force to replace it, or another --out")
+
+
 def export_command(args: argparse.Namespace) -> int:
+    _refuse_existing(args.out, args.force)
     print(export(args.run, args.format, args.out, **_options(args)))
     return 0
 
 
 def report_command(args: argparse.Namespace) -> int:
+    _refuse_existing(args.out, args.force)
     print(export(args.run, "report", args.out))
     return 0
 
 
 def replay_command(args: argparse.Namespace) -> int:
+    """Exit 0 when the replay reproduces trajectory.npz, 1 when it does not (the replay is
+    then kept beside it, in replay.npz, and nothing else changes unless --force)."""
+    from emot.export.artifacts import default_path
     from emot.export.replay import replay
 
-    same = replay(args.run)
-    print("trajectory.npz " + ("reproduced exactly" if same else "rewritten (it differed)"))
-    for fmt in filter(None, args.formats.split(",")):
-        print(export(args.run, fmt.strip()))
+    formats = [f.strip() for f in args.formats.split(",") if f.strip()]
+    for fmt in formats:
+        default_path(args.run, fmt)  # an unknown format fails before the replay
+    outcome = replay(args.run, replace=args.force)
+    print(outcome.message)
+    if not outcome.same and not args.force:
+        return 1
+    for fmt in formats:
+        if args.force or not default_path(args.run, fmt).exists():
+            print(export(args.run, fmt))
     return 0

@@ -6,6 +6,7 @@ without emot's batch machinery; the frames it records must equal `trajectory.npz
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import mujoco
@@ -40,22 +41,38 @@ def simulate(run: Path) -> dict[str, np.ndarray]:
                       int(content.get("frame_every", 1)), int(content["control_interval"]))
 
 
-def replay(run: Path) -> bool:
-    """Rewrite trajectory.npz from the controller file; True if it matched the old one."""
+@dataclass(frozen=True)
+class Outcome:
+    same: bool  # the replay equals trajectory.npz, bit for bit
+    message: str
+
+
+def replay(run: Path, replace: bool = False) -> Outcome:
+    """Re-simulate the controller file and compare with trajectory.npz. A difference is
+    written beside it (replay.npz), never over it, unless `replace`."""
     run = Path(run)
     frames = simulate(run)
     old = run / "trajectory.npz"
-    same, names = False, None
+    same, names, worst = False, None, None
     if old.exists():
         with np.load(old, allow_pickle=False) as prev:
             same = all(k in prev and prev[k].shape == v.shape and np.array_equal(prev[k], v)
                        for k, v in frames.items())
             names = prev.get("body_names")
+            if "qpos" in prev and prev["qpos"].shape == frames["qpos"].shape:
+                worst = float(np.max(np.abs(prev["qpos"] - frames["qpos"])))
     if names is None:
         model = mujoco.MjModel.from_xml_path(str(run / "model.xml"))
         names = np.array([model.body(i).name for i in range(model.nbody)])
-    tmp = run / "trajectory.npz.tmp"
+    if same:
+        return Outcome(True, "trajectory.npz reproduced exactly")
+    target = old if replace or not old.exists() else run / "replay.npz"
+    tmp = target.with_name(target.name + ".tmp")
     with open(tmp, "wb") as fh:
         np.savez(fh, **frames, body_names=names)
-    tmp.replace(old)
-    return same
+    tmp.replace(target)
+    how = ("" if worst is None else f" (largest qpos difference {worst:.3g})")
+    if target == old:
+        return Outcome(False, f"trajectory.npz rewritten from the replay{how}")
+    return Outcome(False, f"the replay differs from trajectory.npz{how}; it is in {target}; "
+                          "--force replaces trajectory.npz and the artifacts with it")
