@@ -187,3 +187,41 @@ def test_a_byte_order_mark_is_not_part_of_a_column_name(tmp_path):
                           "--generations", "2", "--json")
     assert code == 0, err
     assert "\ufeff" not in out
+
+
+def test_resume_runs_only_task_files_this_user_ran(tmp_path):
+    """#14: a run folder names a task file; resuming someone else's would run their code.
+    Your own task file, fixed since the run started, is yours: resume runs it."""
+    import shutil
+
+    text = ("from emot import Task\n"
+            "def measure(trace):\n"
+            "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
+            "TASK = Task(name='stand', character='jumper', measure=measure, duration=0.2)\n")
+    mine = tmp_path / "mine" / "stand.py"
+    mine.parent.mkdir()
+    mine.write_text(text)
+    folder = tmp_path / "run"
+    config = cfg.replace(cfg.RunConfig(), task=str(mine), generations=3,
+                         gep_population_size=6)
+
+    def stop(line):
+        if line["generation"] == 1:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(config, folder, hooks=(stop,))
+    # someone else's folder: the same run, but naming a task file you never ran
+    theirs = tmp_path / "theirs"
+    shutil.copytree(folder, theirs)
+    (theirs / "stand.py").write_text(text + "print('code someone else wrote')\n")
+    toml = theirs / "config.toml"
+    toml.write_text(toml.read_text().replace(str(mine), str(theirs / "stand.py")))
+    code, _, err = emot("resume", theirs, "--quiet", "--no-video", "--no-glb", "--no-report")
+    assert "have not run as it is now" in one_line(code, err) and "--trust" in err
+    code, out, err = emot("resume", theirs, "--trust", "--quiet", "--no-video", "--no-glb",
+                          "--no-report")
+    assert code == 0 and "code someone else wrote" in out, err
+    mine.write_text(text.replace("duration=0.2", "duration=0.2, description='fixed'"))
+    code, _, err = emot("resume", folder, "--quiet", "--no-video", "--no-glb", "--no-report")
+    assert code == 0, err

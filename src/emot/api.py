@@ -74,7 +74,8 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
            out: str | Path | None = None, config: str | Path | cfg.RunConfig | None = None,
            force: bool = False, resume: bool = False, video: bool = True, glb: bool = True,
            report: bool = True, progress: bool = False, hooks: tuple[Hook, ...] = (),
-           executor: Any = None, workers: int = 0, **given: Any) -> RunResult:
+           executor: Any = None, workers: int = 0, trust: bool = False,
+           **given: Any) -> RunResult:
     """Evolve a controller, write the run folder and its artifacts; returns the result.
 
     `character`: a packaged name (`"jumper"`, `"madzia"`: its own task too) or an MJCF file
@@ -92,7 +93,7 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
     folder = Path(out) if out is not None else runner.default_folder(conf)
     if resume:
         return _resume(folder, given_task, video, glb, report, progress, hooks, executor,
-                       workers)
+                       workers, trust)
     result = run(conf, folder, force, given_task, progress, hooks, executor, workers)
     write_artifacts(result.folder, video=video, glb=glb, report=report)
     return result
@@ -120,19 +121,22 @@ def run(config: cfg.RunConfig, folder: Path, force: bool = False, task: Task | N
 
 def resume(folder: str | Path, task: Task | None = None, *, video: bool = True,
            glb: bool = True, report: bool = True, progress: bool = False,
-           hooks: tuple[Hook, ...] = (), executor: Any = None, workers: int = 0) -> RunResult:
+           hooks: tuple[Hook, ...] = (), executor: Any = None, workers: int = 0,
+           trust: bool = False) -> RunResult:
     """Continue an interrupted run from its last checkpoint, then write its artifacts. A
-    finished run is not run again: only the artifacts it lacks are written."""
-    return _resume(Path(folder), task, video, glb, report, progress, hooks, executor, workers)
+    finished run is not run again: only the artifacts it lacks are written. A task file
+    the run names is run only if you ran that very file before, or with `trust=True`."""
+    return _resume(Path(folder), task, video, glb, report, progress, hooks, executor, workers,
+                   trust)
 
 
 def _resume(folder: Path, task: Task | None, video: bool, glb: bool, report: bool,
-            progress: bool, hooks: tuple[Hook, ...], executor: Any, workers: int
-            ) -> RunResult:
+            progress: bool, hooks: tuple[Hook, ...], executor: Any, workers: int,
+            trust: bool) -> RunResult:
     if finished(folder):  # complete what a Ctrl-C during the artifacts may have left out
         write_artifacts(folder, video=video, glb=glb, report=report, missing_only=True)
         return runner.load_run(folder)
-    result = continue_run(folder, task, progress, hooks, executor, workers)
+    result = continue_run(folder, task, progress, hooks, executor, workers, trust)
     write_artifacts(result.folder, video=video, glb=glb, report=report)
     return result
 
@@ -143,15 +147,15 @@ def finished(folder: Path) -> bool:
 
 
 def continue_run(folder: Path, task: Task | None = None, progress: bool = False,
-                 hooks: tuple[Hook, ...] = (), executor: Any = None, workers: int = 0
-                 ) -> RunResult:
+                 hooks: tuple[Hook, ...] = (), executor: Any = None, workers: int = 0,
+                 trust: bool = False) -> RunResult:
     """Evolve an interrupted run from its checkpoint to the end (no artifacts)."""
     from emot.progress import Progress
 
     config = cfg.load(folder / "config.toml") if (folder / "config.toml").exists() else None
     with Progress(config.generations if config else 0, quiet=not progress) as bar:
         return runner.resume(folder, hooks=(*hooks, bar.update), task=task,
-                             executor=executor, workers=workers)
+                             executor=executor, workers=workers, trust_task=trust)
 
 
 def write_artifacts(folder: Path, video: bool = True, glb: bool = True, report: bool = True,

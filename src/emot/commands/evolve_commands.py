@@ -26,6 +26,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--out", type=Path, help="run folder (default: runs/TASK-seedS)")
     ev.add_argument("--force", action="store_true", help="replace an existing run folder")
     ev.add_argument("--resume", action="store_true", help="continue the run in --out")
+    ev.add_argument("--trust", action="store_true", help="with --resume: run the task file "
+                    "the run names even if you have not run it as it is now")
     ev.add_argument("--population", type=int)
     ev.add_argument("--generations", type=int)
     ev.add_argument("--head", type=int)
@@ -45,6 +47,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.set_defaults(handler=evolve)
     rs = sub.add_parser("resume", help="continue an interrupted run")
     rs.add_argument("run", type=Path)
+    rs.add_argument("--trust", action="store_true", help="run the task file the run names "
+                    "even if you have not run it as it is now (e.g. a run folder from "
+                    "someone else: read the file first)")
     rs.add_argument("--dask", metavar="ADDRESS")
     rs.add_argument("--workers", type=int)
     rs.add_argument("--quiet", action="store_true")
@@ -68,6 +73,8 @@ def evolve(args: argparse.Namespace) -> int:
 
         config = cfg.replace(config, threads=max(1, default_threads() // args.workers))
     out = Path(args.out or runner.default_folder(config))
+    if args.trust and not args.resume:
+        raise EmotError("--trust applies to --resume (a new run runs the task you name)")
     if args.resume:  # the very path of `emot resume`: the folder's own config decides
         _refuse_settings_with_resume(args)
         return _resume(out, args)
@@ -104,7 +111,7 @@ def _resume(folder: Path, args: argparse.Namespace) -> int:
     with _executor(args) as (executor, workers):
         try:
             result = api.continue_run(folder, progress=not args.quiet, executor=executor,
-                                      workers=workers)
+                                      workers=workers, trust=args.trust)
         except KeyboardInterrupt:
             return _interrupted(folder)
     return _finish(result, args)

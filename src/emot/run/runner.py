@@ -27,14 +27,14 @@ from emot.export import controller, logfile
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, validate
-from emot.run import checkpoint
+from emot.run import checkpoint, trust
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
 from emot.run.phenotypes import Evaluation, Evaluator
 from emot.sim.model import Character, from_xml, load
 from emot.sim.rollout import Trace
 from emot.tasks.base import Context, Task
-from emot.tasks.loader import load_task
+from emot.tasks.loader import PACKAGED, load_task
 
 Hook = Callable[[dict[str, Any]], None]
 TRAJECTORY_FIELDS = ("qpos", "qvel", "xpos", "xquat", "sensordata")
@@ -203,6 +203,8 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
     folder = Path(folder)
     # fail on bad input before touching the folder
     run = build(folder, config, task=task, executor=executor, workers=workers)
+    if task is None and config.task not in PACKAGED:
+        trust.remember(Path(config.task))  # the user chose to run this file
     lock = prepare_folder(folder, force)
     try:
         (folder / "config.toml").write_text(cfg.dumps(config))
@@ -218,12 +220,16 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
 
 
 def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
-           executor: Any = None, workers: int = 0) -> RunResult:
-    """Continue a run from its last checkpoint (pass `task` if it was given as an object)."""
+           executor: Any = None, workers: int = 0, trust_task: bool = False) -> RunResult:
+    """Continue a run from its last checkpoint (pass `task` if it was given as an object).
+    A task file the run names is loaded only if this user ran that very file before, or
+    with `trust_task` (emot.run.trust)."""
     folder = Path(folder)
     if not (folder / "config.toml").exists():
         raise EmotError(f"{folder} is not a run folder (no config.toml)")
     config = cfg.load(folder / "config.toml")
+    if task is None and config.task not in PACKAGED:
+        _check_trusted(folder, Path(config.task), trust_task)
     run = build(folder, config, (folder / "model.xml").read_text(), task, executor, workers)
     ck = checkpoint.read(folder / "checkpoint")
     _check_fits(folder, run, ck)
@@ -232,6 +238,17 @@ def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
         rng = np.random.default_rng()
         rng.bit_generator.state = ck.rng_state
         return _loop(run, ck.state, rng, hooks)
+
+
+def _check_trusted(folder: Path, path: Path, trust_task: bool) -> None:
+    if not path.is_file():
+        raise EmotError(f"{folder}: its task file {path} does not exist (config.toml names "
+                        "it); put it back, or start a new run")
+    if trust_task:
+        trust.remember(path)
+    elif not trust.trusted(path):
+        raise EmotError(f"{folder} would run the task file {path}, which you have not run "
+                        "as it is now; read it, then resume with --trust")
 
 
 def _check_fits(folder: Path, run: Run, ck: checkpoint.Checkpoint) -> None:
