@@ -104,3 +104,15 @@ def test_no_import_cycles():
 
     for m in sorted(graph):
         visit(m, [])
+
+
+def test_the_engine_commands_start_without_physics():
+    """`emot gep ...` and `emot regress` load neither MuJoCo nor the runner (#17: start-up)."""
+    code = ("import sys, io, contextlib; from emot import cli\n"
+            "with contextlib.redirect_stdout(io.StringIO()):\n"
+            "    cli.main(['gep', 'express', 'Q*+-abcd'])\n"
+            "print(sorted(m for m in sys.modules if m.startswith(('mujoco', 'emot.run', "
+            "'emot.sim', 'emot.tasks'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]", out

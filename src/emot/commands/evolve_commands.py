@@ -6,13 +6,17 @@ import argparse
 import contextlib
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from emot import api
 from emot.errors import EmotError
 from emot.export.logfile import number
-from emot.run import config as cfg
-from emot.run import runner
-from emot.tasks.loader import PACKAGED
+from emot.packaged import PACKAGED
+
+# api, runner and config load MuJoCo and numba: imported in the handlers, so that the CLI's
+# other commands (emot gep ...) start without them
+if TYPE_CHECKING:
+    from emot.run import config as cfg
+    from emot.run import runner
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
@@ -60,6 +64,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
 
 
 def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
+    from emot import api
+
     return api.run_config(args.config, args.character, args.task, seed=args.seed,
                           generations=args.generations, head=args.head,
                           duration=args.duration, threads=args.threads,
@@ -67,6 +73,10 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
 
 
 def evolve(args: argparse.Namespace) -> int:
+    from emot import api
+    from emot.run import config as cfg
+    from emot.run import runner
+
     config = resolve_config(args)
     if args.workers and args.threads is None:  # share the cores among local workers
         from emot.sim.rollout import default_threads
@@ -102,6 +112,8 @@ def resume(args: argparse.Namespace) -> int:
 
 
 def _resume(folder: Path, args: argparse.Namespace) -> int:
+    from emot import api
+
     if api.finished(folder):
         written = _artifacts(folder, args, missing_only=True)
         if not written:
@@ -129,6 +141,8 @@ def _finish(result: runner.RunResult, args: argparse.Namespace) -> int:
 
 
 def _artifacts(folder: Path, args: argparse.Namespace, missing_only: bool = False) -> list:
+    from emot import api
+
     return api.write_artifacts(folder, video=not args.no_video, glb=not args.no_glb,
                                report=not args.no_report, missing_only=missing_only,
                                announce=lambda path: print(f"wrote {path}"))

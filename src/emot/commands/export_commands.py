@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from emot.errors import EmotError
-from emot.export.artifacts import DEFAULT, FORMATS, export
+from emot.export.artifacts import DEFAULT, FORMATS, export  # light: exporters load lazily
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:

@@ -12,9 +12,8 @@ import sys
 from pathlib import Path
 
 from emot.errors import EmotError
+from emot.packaged import PACKAGED
 from emot.tasks.base import Task
-
-PACKAGED = ("jumper", "madzia")
 
 
 def load_task(name_or_path: str) -> Task:
