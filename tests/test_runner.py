@@ -246,3 +246,21 @@ def test_the_report_shows_the_function_that_runs():
                                         "expression": "ifneg(t, div(a, mid_pos[1]), a)"}]})[0]
     assert long["simplified"] == "" or "Piecewise" in long["simplified"]
     assert "\\mathrm{mid\\_pos}_{1}" in long["latex"]
+
+
+def test_every_scenario_is_visible_in_the_result(tmp_path):
+    """#18: measures per scenario beside their mean; success means success in each."""
+    import dataclasses
+
+    from emot import Scenario
+    from emot.tasks.loader import load_task
+
+    task = dataclasses.replace(load_task("jumper"), duration=0.3, scenarios=(
+        Scenario(), Scenario({"target": (-1.0, 0.5, 0.005)})))
+    result = runner.evolve(TINY, tmp_path / "run", task=task)
+    fit = result.best["fitness"]
+    assert [s["site_pos"] for s in fit["scenarios"]] == [{}, {"target": [-1.0, 0.5, 0.005]}]
+    for name, mean in fit["measures"].items():
+        values = [s["measures"][name] for s in fit["scenarios"]]
+        assert mean == pytest.approx(np.mean(values)), name
+    assert fit["success"] == all(s["success"] for s in fit["scenarios"])

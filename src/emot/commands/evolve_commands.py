@@ -204,12 +204,21 @@ def summary(result: runner.RunResult) -> None:
                f", success: {'yes' if fit['success'] else 'no'}")
     print(f"best fitness: {number(fit['standardized']):.4f} (adjusted {fit['adjusted']:.4f})"
           f"{verdict}")
-    print("measures: " + ", ".join(f"{k} {v:.4g}" for k, v in fit["measures"].items()))
+    scenarios = fit.get("scenarios", [])
+    label = f"measures (mean of {len(scenarios)} scenarios)" if scenarios else "measures"
+    print(f"{label}: " + ", ".join(f"{k} {v:.4g}" for k, v in fit["measures"].items()))
+    for k, s in enumerate(scenarios):
+        where = ", ".join(f"{n} at {tuple(round(x, 3) for x in p)}"
+                          for n, p in s["site_pos"].items()) or "as in the model"
+        verdict = "" if s["success"] is None else f" ({'success' if s['success'] else 'no'})"
+        print(f"  scenario {k} ({where}){verdict}: " + ", ".join(
+            f"{n} {v:.4g}" for n, v in s["measures"].items()))
     if "quality" in fit:
         from emot.quality import describe
 
         q = fit["quality"]
-        print(f"motion quality: {'passes' if q['all_passed'] else 'fails'} "
+        which = " (scenario 0, the one trajectory.npz holds)" if scenarios else ""
+        print(f"motion quality{which}: {'passes' if q['all_passed'] else 'fails'} "
               f"({describe(q['values'], q['passed'])})")
     for gene in result.best["genes"]:
         print(f"  {gene['actuator']} = {gene['expression']}")

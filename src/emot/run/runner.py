@@ -374,17 +374,38 @@ def _mean_measures(ev: Evaluation, i: int) -> dict[str, np.ndarray]:
     return {k: np.asarray(v[i].mean()) for k, v in ev.measures.items()}
 
 
+def _per_scenario(run: Run, ev: Evaluation, i: int) -> list[dict[str, Any]]:
+    """The best's measures and success in each scenario (what it was simulated in)."""
+    out = []
+    for s, scenario in enumerate(run.task.scenarios):
+        measures = {k: np.asarray(v[i, s]) for k, v in ev.measures.items()}
+        success = (None if run.task.success is None else
+                   bool(np.all(run.task.success(measures))))
+        out.append({"site_pos": {k: list(v) for k, v in scenario.site_pos.items()},
+                    "measures": {k: float(v) for k, v in measures.items()},
+                    "success": success})
+    return out
+
+
 def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
     """Write trajectory.npz, then best.json (last: its presence means "finished", so a
     kill between the two leaves a run that resume continues); return the result."""
     measures = {k: float(v) for k, v in _mean_measures(ev, index).items()}
-    success = run.task.success(_mean_measures(ev, index)) if run.task.success else None
+    per = _per_scenario(run, ev, index)
+    if run.task.success is None:
+        success = None
+    elif len(per) > 1:  # a success in every scenario
+        success = all(s["success"] for s in per)
+    else:
+        success = bool(np.all(run.task.success(_mean_measures(ev, index))))
     trace = best_motion(run, best)
     fitness = {"standardized": float(ev.fitness[index]),
                "adjusted": float(adjusted(ev.fitness[index:index + 1])[0]),
-               "measures": measures,
-               "success": None if success is None else bool(np.all(success)),
+               "measures": measures,  # the mean over the scenarios
+               "success": success,
                "quality": judge_motion(run, trace)}
+    if len(per) > 1:
+        fitness["scenarios"] = per
     content = controller.controller_dict(
         run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
         run.sim.control_interval, run.duration, fitness, run.sim.frame_every)
