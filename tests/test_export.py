@@ -5,6 +5,7 @@ import math
 import numpy as np
 from hypothesis import given, settings
 
+from emot.export.controller import parse_expression
 from emot.gep import formula, primitives, reference
 from strategies import spec_and_population
 
@@ -23,6 +24,22 @@ def test_text_is_exact(case):
                                            list(pop.dc[0, g]), list(pop.constants[0, g]))
         got = eval(text, {"__builtins__": {}}, env)  # test only: checks the text's meaning
         assert got == expected or (math.isnan(got) and math.isnan(expected))
+        # the controller file's own reader (no Python parser) gives the same value
+        read = parse_expression(text, {p.name for p in spec.primitives},
+                                set(spec.terminals))(dict(zip(spec.terminals, x, strict=False)))
+        assert read == expected or (math.isnan(read) and math.isnan(expected))
+
+
+def test_the_reader_takes_any_depth():
+    """A head of 1000 can nest 1000 calls: deeper than Python's parser (200 parentheses)
+    and its recursion limit; the controller grammar is read with an explicit stack."""
+    depth = 5000
+    text = "div(" * depth + "a" + ", 2.0)" * depth + " - " + "-(" * depth + "a" + ")" * depth
+    f = parse_expression(text, {"div"}, {"a"})
+    left = 3.0
+    for _ in range(depth):
+        left = primitives.BY_NAME["div"].scalar(left, 2.0)
+    assert f({"a": 3.0}) == left - (-1) ** depth * 3.0
 
 
 def test_precedence_keeps_evaluation_order():

@@ -9,19 +9,18 @@ duration and output clipping. Loading never executes anything: expressions are p
 
 from __future__ import annotations
 
-import ast
 import inspect
 import json
 from collections.abc import Callable
-from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Generic, TypeVar
+from typing import Any, TypeVar
 
 import mujoco
 import numpy as np
 
 from emot.errors import EmotError
-from emot.export import logfile
+from emot.export import grammar, logfile
+from emot.export.grammar import Algebra
 from emot.gep import formula
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.primitives import BY_NAME
@@ -125,82 +124,44 @@ T = TypeVar("T")
 MAX_EXPRESSION = 1_000_000  # characters: a head of 1000 writes under 100 000
 
 
-@dataclass(frozen=True)
-class Algebra(Generic[T]):
-    """What a controller expression means: one value per kind of node. The walker below is
-    the only reader of the grammar; floats (replay) and sympy (the report) are two tables."""
-
-    constant: Callable[[float], T]
-    terminal: Callable[[str], T]
-    negate: Callable[[T], T]
-    binary: Callable[[str, T, T], T]  # "+", "-" or "*"
-    call: Callable[[str, list[T]], T]  # a listed function on its arguments
-
-
-_BINARY = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}
-
-
 def walk(text: str, functions: set[str], terminals: set[str], algebra: Algebra[T]) -> T:
-    """An expression of the controller grammar in `algebra`: only + - *, unary -, numbers,
-    terminal names (`name` or `name[i]`) and calls of the listed functions with their
-    arity. Nothing is executed."""
+    """An expression of the controller grammar (`emot.export.grammar`: + - *, unary -,
+    numbers, terminal names `name` or `name[i]`, calls of the listed functions with their
+    arity) in `algebra`. Nothing is executed; any depth of nesting is read."""
+    return grammar.fold(program(text, functions, terminals), algebra)
+
+
+def program(text: str, functions: set[str], terminals: set[str]) -> list[grammar.Instruction]:
+    """The expression's checked postfix instructions; EmotError naming what is wrong."""
     shown = text if len(text) <= 80 else text[:77] + "..."
     if len(text) > MAX_EXPRESSION:
         raise EmotError(f"expression {shown!r} has {len(text)} characters; the limit is "
                         f"{MAX_EXPRESSION}")
     try:
-        tree = ast.parse(text, mode="eval").body
-    except (SyntaxError, RecursionError, MemoryError) as exc:
-        why = exc.msg if isinstance(exc, SyntaxError) else "it nests too deep"
-        raise EmotError(f"expression {shown!r} is not valid: {why}") from None
-
-    def node(n: ast.AST) -> T:
-        if (isinstance(n, ast.Constant) and isinstance(n.value, int | float)
-                and not isinstance(n.value, bool)):
-            return algebra.constant(float(n.value))
-        if isinstance(n, ast.Name | ast.Subscript):
-            name = ast.unparse(n)
-            if name not in terminals:
-                raise EmotError(f"expression {shown!r} reads {name[:60]!r}, which is not a "
-                                "terminal")
-            return algebra.terminal(name)
-        if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub):
-            return algebra.negate(node(n.operand))
-        if isinstance(n, ast.BinOp) and type(n.op) in _BINARY:
-            return algebra.binary(_BINARY[type(n.op)], node(n.left), node(n.right))
-        if (isinstance(n, ast.Call) and isinstance(n.func, ast.Name)
-                and n.func.id in functions and not n.keywords
-                and len(n.args) == BY_NAME[n.func.id].arity):
-            return algebra.call(n.func.id, [node(a) for a in n.args])
-        raise EmotError(f"expression {shown!r}: {ast.unparse(n)[:60]!r} is not allowed")
-
-    try:
-        return node(tree)
-    except RecursionError:
-        raise EmotError(f"expression {shown!r} nests too deep to read") from None
+        instructions = grammar.postfix(text)
+    except SyntaxError as exc:
+        raise EmotError(f"expression {shown!r} is not valid: {exc.msg}") from None
+    unknown = set(functions) - set(BY_NAME)
+    arities = {name: BY_NAME[name].arity for name in set(functions) - unknown}
+    grammar.check(instructions, arities, terminals, shown)
+    return instructions
 
 
 Expr = Callable[[dict[str, float]], float]
 _FLOAT_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b}
 
 
-def _call(name: str, args: list[Expr]) -> Expr:
-    fn = BY_NAME[name].scalar
-    return lambda env: fn(*(a(env) for a in args))
-
-
-# floats, through each primitive's scalar definition: an expression becomes a closure
-CLOSURES: Algebra[Expr] = Algebra(
-    constant=lambda v: lambda env: v,
-    terminal=lambda name: lambda env: env[name],
-    negate=lambda f: lambda env: -f(env),
-    binary=lambda op, f, g: (lambda h: lambda env: h(f(env), g(env)))(_FLOAT_OPS[op]),
-    call=_call)
+def _floats(env: dict[str, float]) -> Algebra[float]:
+    """Floats through each primitive's scalar definition, terminals read from `env`."""
+    return Algebra(constant=float, terminal=env.__getitem__, negate=lambda a: -a,
+                   binary=lambda op, a, b: _FLOAT_OPS[op](a, b),
+                   call=lambda name, args: BY_NAME[name].scalar(*args))
 
 
 def parse_expression(text: str, functions: set[str], terminals: set[str]) -> Expr:
-    """A safe evaluator of a controller expression (see `walk`)."""
-    return walk(text, functions, terminals, CLOSURES)
+    """A safe evaluator of a controller expression: env (terminal -> value) -> float."""
+    instructions = program(text, functions, terminals)
+    return lambda env: grammar.fold(instructions, _floats(env))
 
 
 def _clip(clipping: dict[str, Any], actuator: str) -> list[float]:

@@ -94,13 +94,15 @@ def formulas(best: dict[str, Any]) -> list[dict[str, str]]:
     out = []
     for gene in best["genes"]:
         text = gene["expression"]
-        exact = _sympy_of(text, terminals, functions)
-        simpler = _simpler(exact, text, controller.parse_expression(
-            text, set(functions), set(terminals)), terminals)
+        closure = controller.parse_expression(text, set(functions), set(terminals))
+        try:
+            exact = _sympy_of(text, terminals, functions)
+            simpler = _simpler(exact, text, closure, terminals)
+            latex = sp.latex(exact if simpler is None else simpler, symbol_names=names)
+        except RecursionError:  # sympy recurses over its trees: a very deep gene is text only
+            simpler, latex = None, "(too deep to typeset)"
         out.append({"actuator": gene["actuator"], "expression": text,
-                    "simplified": "" if simpler is None else str(simpler),
-                    "latex": sp.latex(exact if simpler is None else simpler,
-                                      symbol_names=names)})
+                    "simplified": "" if simpler is None else str(simpler), "latex": latex})
     return out
 
 
