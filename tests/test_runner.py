@@ -222,8 +222,14 @@ def test_incompatible_checkpoint(tmp_path):
     with pytest.raises(KeyboardInterrupt):
         runner.evolve(TINY, tmp_path / "run", hooks=(stop,))
     config = tmp_path / "run" / "config.toml"
-    config.write_text(config.read_text().replace("head = 5", "head = 7"))
-    with pytest.raises(EmotError, match="does not fit the run's config"):
+    original = config.read_text()
+    config.write_text(original.replace("head = 5", "head = 7"))
+    with pytest.raises(EmotError, match="config.toml changed since the run started"):
+        runner.resume(tmp_path / "run")
+    config.write_text(original)
+    model = tmp_path / "run" / "model.xml"
+    model.write_text(model.read_text().replace("<mujoco", "<mujoco ", 1))
+    with pytest.raises(EmotError, match="model.xml changed since the run started"):
         runner.resume(tmp_path / "run")
 
 

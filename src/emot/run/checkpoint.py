@@ -7,6 +7,7 @@ on disk is always whole.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import zipfile
@@ -24,17 +25,40 @@ FORMAT = "emot-checkpoint/1"
 NAME = "state.npz"
 
 
+WATCHED = ("config.toml", "model.xml")  # what the run was started with: resume checks them
+
+
 @dataclass(frozen=True)
 class Checkpoint:
     state: GepState  # the population to evaluate next and its generation index
     rng_state: dict[str, Any]
     last_log: dict[str, Any] | None  # the log line of the generation just finished
+    files: dict[str, str] | None = None  # sha256 of WATCHED files when the run started
+
+
+def digests(run: Path) -> dict[str, str]:
+    """The sha256 of each WATCHED file of the run folder `run`."""
+    return {name: hashlib.sha256((run / name).read_bytes()).hexdigest() for name in WATCHED}
+
+
+def check_unchanged(run: Path, ck: Checkpoint) -> None:
+    """Refuse to resume a run whose config.toml or model.xml changed since it started: the
+    population would evolve under other settings or physics than its log says."""
+    if ck.files is None:  # written before this check existed
+        return
+    now = digests(run)
+    for name in WATCHED:
+        if ck.files.get(name) != now[name]:
+            raise EmotError(f"{run / name} changed since the run started; put it back as it "
+                            "was, or start a new run (emot evolve --config RUN/config.toml "
+                            "--out NEW)")
 
 
 def write(folder: Path, checkpoint: Checkpoint) -> None:
     folder.mkdir(parents=True, exist_ok=True)
     header = {"format": FORMAT, "generation": checkpoint.state.generation,
-              "rng_state": checkpoint.rng_state, "last_log": checkpoint.last_log}
+              "rng_state": checkpoint.rng_state, "last_log": checkpoint.last_log,
+              "files": checkpoint.files}
     pop = checkpoint.state.population
     tmp = folder / (NAME + ".tmp")
     with open(tmp, "wb") as fh:
@@ -88,7 +112,11 @@ def read(folder: Path) -> Checkpoint:
     last = header.get("last_log")
     if last is not None and not isinstance(last, dict):
         raise EmotError(f"{path}: the checkpoint's last log line is not an object")
-    return Checkpoint(GepState(pop, generation), rng_state, last)
+    files = header.get("files")
+    if files is not None and not (isinstance(files, dict) and all(
+            isinstance(v, str) for v in files.values())):
+        raise EmotError(f"{path}: the checkpoint's file digests are damaged")
+    return Checkpoint(GepState(pop, generation), rng_state, last, files)
 
 
 def _check_members(path: Path) -> None:

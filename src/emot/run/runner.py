@@ -54,6 +54,7 @@ class Run:
     workers: int = 0  # the executor's workers: chunks per generation (0: this machine's cores)
     task_given: bool = False  # the task came as an object, not as config.task
     evaluator: Evaluator = field(init=False)
+    files: dict[str, str] | None = None  # digests of config.toml and model.xml at the start
 
     def __post_init__(self) -> None:
         self.evaluator = Evaluator(self.task, self.character, self.engine.spec, self.sim,
@@ -212,8 +213,9 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
         (folder / "log.jsonl").write_text("")
         rng = np.random.default_rng(config.seed)
         state = run.engine.init(rng)
+        run.files = checkpoint.digests(folder)
         checkpoint.write(folder / "checkpoint", checkpoint.Checkpoint(
-            state, rng.bit_generator.state, None))
+            state, rng.bit_generator.state, None, run.files))
         return _loop(run, state, rng, hooks)
     finally:
         lock.release()
@@ -232,6 +234,8 @@ def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
         _check_trusted(folder, Path(config.task), trust_task)
     run = build(folder, config, (folder / "model.xml").read_text(), task, executor, workers)
     ck = checkpoint.read(folder / "checkpoint")
+    checkpoint.check_unchanged(folder, ck)
+    run.files = ck.files
     _check_fits(folder, run, ck)
     with FolderLock(folder):
         _restore_log(folder, ck)
@@ -299,7 +303,7 @@ def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook
             return finish(run, pop.take(np.array([best])), ev, best)
         state = run.engine.tell(rng, state, ev.fitness)
         checkpoint.write(run.folder / "checkpoint", checkpoint.Checkpoint(
-            state, rng.bit_generator.state, line))
+            state, rng.bit_generator.state, line, run.files))
         _append_log(run.folder, line)
         for hook in hooks:
             hook(line)
