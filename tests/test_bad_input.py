@@ -217,6 +217,11 @@ def test_resume_runs_only_task_files_this_user_ran(tmp_path):
     (theirs / "stand.py").write_text(text + "print('code someone else wrote')\n")
     toml = theirs / "config.toml"
     toml.write_text(toml.read_text().replace(str(mine), str(theirs / "stand.py")))
+    from emot.run import checkpoint  # their checkpoint was written with their config
+
+    ck = checkpoint.read(theirs / "checkpoint")
+    checkpoint.write(theirs / "checkpoint", checkpoint.Checkpoint(
+        ck.state, ck.rng_state, ck.last_log, checkpoint.digests(theirs)))
     code, _, err = emot("resume", theirs, "--quiet", "--no-video", "--no-glb", "--no-report")
     assert "have not run as it is now" in one_line(code, err) and "--trust" in err
     code, out, err = emot("resume", theirs, "--trust", "--quiet", "--no-video", "--no-glb",
