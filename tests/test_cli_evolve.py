@@ -47,7 +47,26 @@ def test_own_character_and_task(tmp_path):
     code, out, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
                           *QUICK, "--out", tmp_path / "run")
     assert code == 0, err
-    assert "tilt" in out
+    assert "tilt" in out and "note" not in err  # the task's own character: nothing to say
+
+
+def test_the_command_line_character_wins_with_a_note(tmp_path):
+    """#18: one rule: the character given on the command line runs, and it says so when
+    the task names another (here one that does not even exist)."""
+    from emot.sim.model import character_path
+
+    (tmp_path / "lamp.xml").write_text(character_path("jumper").read_text())
+    (tmp_path / "stand.py").write_text(
+        "from emot import Task\n"
+        "def measure(trace):\n"
+        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
+        "TASK = Task(name='stand', character='models/worm.xml', measure=measure, "
+        "duration=0.3)\n")
+    code, out, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
+                          *QUICK, "--out", tmp_path / "run")
+    assert code == 0, err
+    (note,) = [x for x in err.splitlines() if x.startswith("emot: note:")]
+    assert "lamp.xml (as given), not the task's own models/worm.xml" in note
 
 
 @pytest.mark.parametrize("args,message", [

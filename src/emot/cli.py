@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import warnings
 
 from emot.commands import evolve_commands, export_commands, gep_commands
-from emot.errors import EmotError
+from emot.errors import EmotError, EmotNote
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -57,10 +58,25 @@ def _one_line(exc: BaseException) -> str:
     return text if len(text) <= MESSAGE_LIMIT else text[:MESSAGE_LIMIT - 1] + "…"
 
 
+def _show(message, category, filename, lineno, file=None, line=None) -> None:
+    """Notes (EmotNote) as one line; any other warning as Python shows it."""
+    if issubclass(category, EmotNote):
+        print(f"emot: note: {message}", file=sys.stderr)
+    else:
+        print(warnings.formatwarning(message, category, filename, lineno, line),
+              file=sys.stderr, end="")
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     argv = list(sys.argv[1:] if argv is None else argv)
     args = parser.parse_args(_protect_chromosome(argv))
+    with warnings.catch_warnings():
+        warnings.showwarning = _show
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
     try:
         return int(args.handler(args) or 0)
     # Bad input (and what the file system refused) is one line and exit 2; any other

@@ -9,5 +9,10 @@ class EmotError(ValueError):
     """Input that cannot be used, with a message saying what is wrong and how to fix it."""
 
 
+class EmotNote(UserWarning):
+    """Something the user should know that is not an error (issued with `warnings.warn`;
+    the CLI prints it as one line `emot: note: ...`)."""
+
+
 class UserTaskError(EmotError):
     """The user's task code failed; the message names the task and the generation."""

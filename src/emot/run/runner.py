@@ -14,6 +14,7 @@ from __future__ import annotations
 import os
 import shutil
 import time
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from emot import quality
-from emot.errors import EmotError
+from emot.errors import EmotError, EmotNote
 from emot.export import controller, logfile
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
@@ -31,7 +32,7 @@ from emot.run import checkpoint, trust
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
 from emot.run.phenotypes import Evaluation, Evaluator
-from emot.sim.model import Character, from_xml, load
+from emot.sim.model import Character, character_path, from_xml, load
 from emot.sim.rollout import Trace
 from emot.tasks.base import Context, Task
 from emot.tasks.loader import PACKAGED, load_task
@@ -88,6 +89,9 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
           task: Task | None = None, executor: Any = None, workers: int = 0) -> Run:
     given = task is not None
     task = task or load_task(config.task)
+    if xml is None and config.character and _differs(config.character, task.character):
+        warnings.warn(EmotNote(f"the character is {config.character} (as given), not the "
+                               f"task's own {task.character}"), stacklevel=2)
     if xml is None:
         xml = load(config.character or task.character, task.senses).xml
     # exactly what is simulated, and what the run folder's model.xml holds
@@ -139,6 +143,16 @@ _LAYOUT = ("config.toml", "model.xml", "log.jsonl", "checkpoint")  # runs before
 
 def is_run_folder(folder: Path) -> bool:
     return (folder / MARKER).exists() or all((folder / n).exists() for n in _LAYOUT)
+
+
+def _differs(given: str, own: str) -> bool:
+    """Whether the character given differs from a task's own (a packaged name or a path;
+    a task's own that does not exist differs too: the given one is what runs)."""
+    try:
+        own_path = character_path(own).resolve()
+    except EmotError:
+        return True
+    return character_path(given).resolve() != own_path
 
 
 def prepare_folder(folder: Path, force: bool) -> FolderLock:
