@@ -98,6 +98,20 @@ def test_bvh_reproduces_the_body_positions(run):
     assert np.allclose(world, expected, atol=1e-5)
 
 
+def test_bvh_end_sites_keep_the_last_segment(run):
+    """#18: a leaf's End Site is where its geometry ends, not at its joint."""
+    traj = Trajectory.load(run)
+    text = bvh.build(traj, fps=30)
+    end = text.split("End Site")[1].split("OFFSET")[1].split("\n")[0].split()
+    offset = np.array([float(v) for v in end])
+    head = traj.model.body("head").id
+    geoms = np.flatnonzero(traj.model.geom_bodyid == head)
+    reach = max(np.linalg.norm(traj.model.geom_pos[g]) + traj.model.geom_rbound[g]
+                for g in geoms)
+    assert 0.0 < np.linalg.norm(offset) <= reach + 1e-9
+    assert np.allclose(offset, bvh.C @ bvh.end_site(traj.model, head))
+
+
 @pytest.mark.parametrize("suffix", [".mp4", ".gif"])
 def test_video_has_the_expected_frames(run, suffix, tmp_path):
     import imageio.v3 as iio

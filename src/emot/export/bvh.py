@@ -55,6 +55,34 @@ def _name(model: mujoco.MjModel, b: int) -> str:
     return (model.body(b).name or f"body{b}").replace(" ", "_")
 
 
+def _extents(model: mujoco.MjModel, g: int) -> np.ndarray:
+    """Half extents of geom g along its own axes."""
+    size, kind = model.geom_size[g], model.geom_type[g]
+    if kind == mujoco.mjtGeom.mjGEOM_SPHERE:
+        return np.full(3, size[0])
+    if kind == mujoco.mjtGeom.mjGEOM_CAPSULE:
+        return np.array([size[0], size[0], size[1] + size[0]])
+    if kind == mujoco.mjtGeom.mjGEOM_CYLINDER:
+        return np.array([size[0], size[0], size[1]])
+    if kind in (mujoco.mjtGeom.mjGEOM_BOX, mujoco.mjtGeom.mjGEOM_ELLIPSOID):
+        return np.asarray(size[:3], np.float64)
+    return np.full(3, model.geom_rbound[g])
+
+
+def end_site(model: mujoco.MjModel, b: int) -> np.ndarray:
+    """Where a leaf body's segment ends, in its frame: the point of its geoms' extents
+    farthest from its origin (so a BVH viewer draws the last bone with its length)."""
+    best = np.zeros(3)
+    for g in np.flatnonzero(model.geom_bodyid == b):
+        axes = _mat(model.geom_quat[g]) * _extents(model, g)  # columns: scaled axes
+        for k in range(3):
+            for sign in (1.0, -1.0):
+                point = model.geom_pos[g] + sign * axes[:, k]
+                if np.linalg.norm(point) > np.linalg.norm(best):
+                    best = point
+    return best
+
+
 def build(traj: Trajectory, fps: float = 30.0, root: int | None = None) -> str:
     """The BVH text of the subtree rooted at `root` (default: the world's first child)."""
     model = traj.model
@@ -76,7 +104,9 @@ def build(traj: Trajectory, fps: float = 30.0, root: int | None = None) -> str:
         for k in kids[b]:
             joint(k, depth + 1)
         if not kids[b]:
-            lines.extend([f"{pad}  End Site", f"{pad}  {{", f"{pad}    OFFSET 0 0 0",
+            end = C @ end_site(model, b)
+            lines.extend([f"{pad}  End Site", f"{pad}  {{",
+                          f"{pad}    OFFSET {end[0]:.6f} {end[1]:.6f} {end[2]:.6f}",
                           f"{pad}  }}"])
         lines.append(f"{pad}}}")
 
