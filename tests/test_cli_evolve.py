@@ -62,7 +62,7 @@ def test_the_command_line_character_wins_with_a_note(tmp_path):
         "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
         "TASK = Task(name='stand', character='models/worm.xml', measure=measure, "
         "duration=0.3)\n")
-    code, out, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
+    code, _, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
                           *QUICK, "--out", tmp_path / "run")
     assert code == 0, err
     (note,) = [x for x in err.splitlines() if x.startswith("emot: note:")]

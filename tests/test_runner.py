@@ -224,12 +224,12 @@ def test_incompatible_checkpoint(tmp_path):
     config = tmp_path / "run" / "config.toml"
     original = config.read_text()
     config.write_text(original.replace("head = 5", "head = 7"))
-    with pytest.raises(EmotError, match="config.toml changed since the run started"):
+    with pytest.raises(EmotError, match=r"config\.toml changed since the run started"):
         runner.resume(tmp_path / "run")
     config.write_text(original)
     model = tmp_path / "run" / "model.xml"
     model.write_text(model.read_text().replace("<mujoco", "<mujoco ", 1))
-    with pytest.raises(EmotError, match="model.xml changed since the run started"):
+    with pytest.raises(EmotError, match=r"model\.xml changed since the run started"):
         runner.resume(tmp_path / "run")
 
 
