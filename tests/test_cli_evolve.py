@@ -101,3 +101,20 @@ def test_malformed_config(tmp_path):
     bad.write_text("generations = [\n")
     code, _, err = emot("evolve", "--config", bad, "--quiet", "--out", tmp_path / "r")
     assert code == 2 and "not valid TOML" in err
+
+
+def test_an_integrator_other_than_implicitfast_gets_a_note(tmp_path):
+    from emot.sim.model import character_path
+
+    xml = character_path("jumper").read_text()
+    assert 'integrator="implicitfast"' in xml
+    (tmp_path / "lamp.xml").write_text(xml.replace('integrator="implicitfast"', ""))
+    (tmp_path / "stand.py").write_text(
+        "from emot import Task\n"
+        "def measure(trace):\n"
+        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
+        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
+    code, _, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
+                        *QUICK, "--out", tmp_path / "run")
+    assert code == 0, err
+    assert "emot: note: the character's integrator is euler" in err

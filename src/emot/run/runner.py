@@ -94,6 +94,7 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
                                f"task's own {task.character}"), stacklevel=2)
     if xml is None:
         xml = load(config.character or task.character, task.senses).xml
+        _note_integrator(xml)
     # exactly what is simulated, and what the run folder's model.xml holds
     character = from_xml(xml, str(folder / "model.xml"), task.senses)
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,
@@ -143,6 +144,20 @@ _LAYOUT = ("config.toml", "model.xml", "log.jsonl", "checkpoint")  # runs before
 
 def is_run_folder(folder: Path) -> bool:
     return (folder / MARKER).exists() or all((folder / n).exists() for n in _LAYOUT)
+
+
+def _note_integrator(xml: str) -> None:
+    """Velocity motors with a force range are stable with MuJoCo's implicit integrators
+    (the README's contract); another one runs, with a note."""
+    import mujoco
+
+    integrator = mujoco.MjModel.from_xml_string(xml).opt.integrator
+    if integrator not in (mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+                          mujoco.mjtIntegrator.mjINT_IMPLICIT):
+        name = mujoco.mjtIntegrator(integrator).name.removeprefix("mjINT_").lower()
+        warnings.warn(EmotNote(f"the character's integrator is {name}; velocity actuators "
+                               "are stable with integrator=\"implicitfast\" (<option>)"),
+                      stacklevel=3)
 
 
 def _differs(given: str, own: str) -> bool:
