@@ -192,12 +192,16 @@ def test_report_in_headless_chromium(run):
         badges = page.locator(".badge").all()
         shown = {b.get_attribute("data-measure"): (b.get_attribute("class"), b.inner_text())
                  for b in badges}
+        typeset = page.locator(".tex .katex").count()  # KaTeX rendered each formula
+        fonts = page.evaluate("document.fonts.check('16px KaTeX_Main')")
         ARTIFACTS.mkdir(exist_ok=True)
         shot = page.locator("#player").screenshot(path=str(ARTIFACTS / "report-player.png"))
         page.screenshot(path=str(ARTIFACTS / "report.png"), full_page=True)
         browser.close()
     assert errors == []
-    assert requests == [path.as_uri()]  # the page itself, nothing else
+    assert requests == [path.as_uri()]  # the page itself, nothing else (fonts inlined)
+    assert typeset == len(json.loads((run / "best.json").read_text())["genes"])
+    assert fonts
     quality = json.loads((run / "best.json").read_text())["fitness"]["quality"]
     assert set(shown) == set(quality["values"])  # a badge per measure, pass/fail as judged
     for name, passed in quality["passed"].items():

@@ -224,6 +224,8 @@ def render(run: Path, fps: float = 30.0) -> str:
         "@DATA@": json.dumps(_player_data(traj, fps), separators=(",", ":")).replace(
             "</", "<\\/"),
         "@THREE@": (HERE / "vendor" / "three.min.js").read_text(),
+        "@KATEX_CSS@": (HERE / "vendor" / "katex.inline.css").read_text(),
+        "@KATEX@": (HERE / "vendor" / "katex.min.js").read_text(),
     }
     for key, value in replacements.items():
         page = page.replace(key, value)
@@ -240,9 +242,11 @@ def _definitions(best: dict[str, Any]) -> str:
 def _formula_row(f: dict[str, str]) -> str:
     simpler = (f'<p class="same">the same function, shorter:</p><pre>'
                f'{html.escape(f["simplified"])}</pre>' if f["simplified"] else "")
+    typeset = ("" if f["latex"].startswith("(") else
+               f'<div class="tex" data-tex="{html.escape(f["latex"], quote=True)}"></div>')
     return (f"<tr><th>{html.escape(f['actuator'])}</th><td><pre class=\"exact\">"
-            f"{html.escape(f['expression'])}</pre>{simpler}<details><summary>LaTeX</summary>"
-            f"<pre>{html.escape(f['latex'])}</pre></details></td></tr>")
+            f"{html.escape(f['expression'])}</pre>{simpler}{typeset}<details><summary>LaTeX "
+            f"source</summary><pre>{html.escape(f['latex'])}</pre></details></td></tr>")
 
 
 def _as_run(config: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
