@@ -88,3 +88,19 @@ def test_cli_resume_of_a_finished_run_says_what_to_do(tmp_path):
     assert "nothing to resume" in proc.stdout and "emot report" in proc.stdout
     log = [json.loads(x) for x in (folder / "log.jsonl").read_text().splitlines()]
     assert len(log) == 2  # nothing ran again
+
+
+def test_one_name_for_the_task_in_folder_file_and_report(tmp_path, monkeypatch):
+    """#18: the run folder, best.json and the report all use the Task's name."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "lamp.xml").write_text(character_path("jumper").read_text())
+    (tmp_path / "stand_task.py").write_text(
+        "from emot import Task\n"
+        "def measure(trace):\n"
+        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
+        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
+    result = emot.evolve("lamp.xml", task="stand_task.py", **QUICK, video=False, glb=False)
+    assert result.folder.resolve() == (tmp_path / "runs" / "stand-seed1").resolve()
+    assert result.best["task"] == "stand"
+    assert "<title>emot report: stand - stand-seed1</title>" in \
+        (result.folder / "report.html").read_text()

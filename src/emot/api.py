@@ -90,7 +90,7 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
     conf = run_config(config, character, None if given_task else task, **given)
     if given_task is not None:
         conf = cfg.replace(conf, task=given_task.name)
-    folder = Path(out) if out is not None else runner.default_folder(conf)
+    folder = Path(out) if out is not None else runner.default_folder(conf, given_task)
     if resume:
         return _resume(folder, given_task, video, glb, report, progress, hooks, executor,
                        workers, trust)

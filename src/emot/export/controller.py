@@ -44,9 +44,10 @@ def function_table(spec: GenomeSpec) -> dict[str, Any]:
 
 def controller_dict(spec: GenomeSpec, character: Character, individual: Population,
                     timestep: float, control_interval: int, duration: float,
-                    fitness: dict[str, Any], frame_every: int = 1) -> dict[str, Any]:
+                    fitness: dict[str, Any], frame_every: int = 1, task: str = ""
+                    ) -> dict[str, Any]:
     """The controller file's content for individual 0 of `individual` (`frame_every`: the
-    physics steps between two frames of the run's trajectory.npz)."""
+    physics steps between two frames of the run's trajectory.npz; `task`: its name)."""
     names = spec.symbol_names
     genes = []
     for g, actuator in enumerate(character.actuators):
@@ -64,7 +65,7 @@ def controller_dict(spec: GenomeSpec, character: Character, individual: Populati
                  for c in character.channels}
     clip = {a: [float(v) for v in character.ctrlrange[i]]
             for i, a in enumerate(character.actuators)}
-    return {"format": FORMAT, "model": "model.xml", "timestep": timestep,
+    return {"format": FORMAT, "task": task, "model": "model.xml", "timestep": timestep,
             "control_interval": control_interval, "duration": duration,
             "frame_every": frame_every, "semantics": SEMANTICS, "terminals": terminals,
             "functions": function_table(spec), "output_clipping": clip, "genes": genes,

@@ -209,7 +209,7 @@ def render(run: Path, fps: float = 30.0) -> str:
                         ("simulated duration", f"{best['duration']:g} s at "
                                                f"{best['timestep']:g} s steps")])
     rows = "".join(_formula_row(f) for f in formulas(best))
-    task = Path(str(config.get("task", "run"))).stem
+    task = best.get("task") or Path(str(config.get("task", "run"))).stem
     page = (HERE / "report_template.html").read_text()
     replacements = {
         "@TITLE@": html.escape(f"{task} - {run.name}"),

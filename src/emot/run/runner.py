@@ -80,9 +80,12 @@ class RunResult:
         return logfile.number(self.best["fitness"]["standardized"])
 
 
-def default_folder(config: cfg.RunConfig) -> Path:
-    """Where a run goes unless told: runs/TASK-seedS."""
-    return Path("runs") / f"{Path(config.task).stem}-seed{config.seed}"
+def default_folder(config: cfg.RunConfig, task: Task | None = None) -> Path:
+    """Where a run goes unless told: runs/NAME-seedS, NAME the task's name (as the report
+    and the errors call it)."""
+    name = (task or load_task(config.task)).name
+    safe = "".join(c if c.isalnum() or c in "-_." else "_" for c in name).strip("._") or "run"
+    return Path("runs") / f"{safe}-seed{config.seed}"
 
 
 def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
@@ -441,7 +444,7 @@ def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
         fitness["scenarios"] = per
     content = controller.controller_dict(
         run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
-        run.sim.control_interval, run.duration, fitness, run.sim.frame_every)
+        run.sim.control_interval, run.duration, fitness, run.sim.frame_every, run.task.name)
     write_trajectory(run, trace)
     controller.write(run.folder / "best.json", content)
     log = logfile.read(run.folder / "log.jsonl")

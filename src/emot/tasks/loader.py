@@ -6,6 +6,8 @@ A task file is the one place emot runs user code, and only the file the user nam
 from __future__ import annotations
 
 import dataclasses
+import functools
+import hashlib
 import importlib
 import importlib.util
 import sys
@@ -17,13 +19,21 @@ from emot.tasks.base import Task
 
 
 def load_task(name_or_path: str) -> Task:
-    """`jumper`, `madzia`, or a path to a .py file defining `TASK = Task(...)`."""
+    """`jumper`, `madzia`, or a path to a .py file defining `TASK = Task(...)`. A file is
+    run once per process for each version of it (its path and content)."""
     if name_or_path in PACKAGED:
         return importlib.import_module(f"emot.tasks.{name_or_path}").TASK
     path = Path(name_or_path)
     if path.suffix != ".py" or not path.is_file():
         raise EmotError(f"no task {name_or_path!r}: give a packaged task "
                         f"({', '.join(PACKAGED)}) or a Python file that defines TASK")
+    digest = hashlib.sha256(path.read_bytes()).hexdigest()
+    return _load_file(str(path.resolve()), digest)
+
+
+@functools.lru_cache(maxsize=32)
+def _load_file(resolved: str, digest: str) -> Task:
+    path = Path(resolved)
     module_name = f"emot_user_task_{abs(hash(str(path.resolve())))}"
     spec = importlib.util.spec_from_file_location(module_name, path)
     module = importlib.util.module_from_spec(spec)
