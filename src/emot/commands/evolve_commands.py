@@ -27,7 +27,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     "(then give --task)")
     ev.add_argument("--task", help="a packaged task or a Python file defining TASK")
     ev.add_argument("--config", type=Path, help="a config.toml (e.g. a run folder's)")
-    ev.add_argument("--out", type=Path, help="run folder (default: runs/NAME-seedS, NAME the task's name)")
+    ev.add_argument("--out", type=Path,
+                    help="run folder (default: runs/NAME-seedS, NAME the task's name)")
     ev.add_argument("--force", action="store_true", help="replace an existing run folder")
     ev.add_argument("--resume", action="store_true", help="continue the run in --out")
     ev.add_argument("--trust", action="store_true", help="with --resume: run the task file "
