@@ -7,7 +7,7 @@ import sys
 import pytest
 
 import emot
-from emot.sim.model import character_path
+from helpers import interrupted, own_character
 
 QUICK = {"population": 6, "generations": 2, "duration": 0.3}
 NO_ARTIFACTS = {"video": False, "glb": False, "report": False}
@@ -28,13 +28,8 @@ def test_evolve_takes_the_cli_names_and_gives_the_cli_result(tmp_path):
 
 
 def test_own_character_positional_and_task_keyword(tmp_path):
-    (tmp_path / "lamp.xml").write_text(character_path("jumper").read_text())
-    (tmp_path / "stand.py").write_text(
-        "from emot import Task\n"
-        "def measure(trace):\n"
-        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
-        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
-    result = emot.evolve(str(tmp_path / "lamp.xml"), task=str(tmp_path / "stand.py"),
+    model, task = own_character(tmp_path)
+    result = emot.evolve(str(model), task=str(task),
                          out=tmp_path / "run", **QUICK, **NO_ARTIFACTS)
     assert set(result.best["fitness"]["measures"]) == {"tilt"}
 
@@ -60,17 +55,9 @@ def test_artifacts_progress_and_a_finished_run_completed_by_resume(tmp_path, cap
 
 def test_load_run_of_an_unfinished_run(tmp_path):
     from emot.run import config as cfg
-    from emot.run import runner
 
-    folder = tmp_path / "run"
     config = cfg.replace(cfg.RunConfig(), generations=3, duration=0.3, gep_population_size=6)
-
-    def stop(line):
-        if line["generation"] == 2:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        runner.evolve(config, folder, hooks=(stop,))
+    folder = interrupted(config, tmp_path / "run", after=2)
     partial = emot.load_run(folder)
     assert not partial.finished and partial.best == {}
     assert [x["generation"] for x in partial.log] == [1, 2]
@@ -93,12 +80,7 @@ def test_cli_resume_of_a_finished_run_says_what_to_do(tmp_path):
 def test_one_name_for_the_task_in_folder_file_and_report(tmp_path, monkeypatch):
     """#18: the run folder, best.json and the report all use the Task's name."""
     monkeypatch.chdir(tmp_path)
-    (tmp_path / "lamp.xml").write_text(character_path("jumper").read_text())
-    (tmp_path / "stand_task.py").write_text(
-        "from emot import Task\n"
-        "def measure(trace):\n"
-        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
-        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
+    own_character(tmp_path, task_file="stand_task.py")
     result = emot.evolve("lamp.xml", task="stand_task.py", **QUICK, video=False, glb=False)
     assert result.folder.resolve() == (tmp_path / "runs" / "stand-seed1").resolve()
     assert result.best["task"] == "stand"

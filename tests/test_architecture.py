@@ -1,9 +1,10 @@
 """Layering rules of DESIGN.md: gep imports only numpy/numba; sim never imports gep."""
 
 import ast
-import subprocess
 import sys
 from pathlib import Path
+
+from helpers import fresh_python
 
 SRC = Path(__file__).resolve().parents[1] / "src" / "emot"
 
@@ -64,8 +65,7 @@ def test_importing_the_engine_loads_no_physics():
             "print(sorted(m for m in sys.modules if m.split('.')[0] in "
             "('mujoco', 'sympy', 'emot') and not m.startswith(('emot.gep', 'emot.errors', "
             "'emot._numba_cache'))))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True).stdout.strip()
+    out = fresh_python(code)
     assert out == "['emot']", out
 
 
@@ -113,6 +113,5 @@ def test_the_engine_commands_start_without_physics():
             "    cli.main(['gep', 'express', 'Q*+-abcd'])\n"
             "print(sorted(m for m in sys.modules if m.startswith(('mujoco', 'emot.run', "
             "'emot.sim', 'emot.tasks'))))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         check=True).stdout.strip()
+    out = fresh_python(code)
     assert out == "[]", out

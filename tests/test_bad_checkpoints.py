@@ -12,6 +12,7 @@ import pytest
 from emot.errors import EmotError
 from emot.run import config as cfg
 from emot.run import runner
+from helpers import interrupted as stopped_run
 
 TINY = cfg.replace(cfg.RunConfig(), generations=3, duration=0.2, head=4,
                    gep_population_size=6)
@@ -19,14 +20,7 @@ TINY = cfg.replace(cfg.RunConfig(), generations=3, duration=0.2, head=4,
 
 @pytest.fixture
 def interrupted(tmp_path):
-    folder = tmp_path / "run"
-
-    def stop(line):
-        raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        runner.evolve(TINY, folder, hooks=(stop,))
-    return folder
+    return stopped_run(TINY, tmp_path / "run")
 
 
 def rewrite(folder, **changes):

@@ -9,6 +9,7 @@ import pytest
 from emot.errors import EmotError
 from emot.run import config as cfg
 from emot.run import runner
+from helpers import STAND_TASK, interrupted
 
 QUICK = ["--population", "6", "--generations", "2", "--duration", "0.3", "--quiet",
          "--no-video", "--no-glb", "--no-report"]
@@ -153,15 +154,8 @@ def test_flags_are_never_silently_ignored(finished, args, message):
 
 
 def test_a_torn_last_log_line_does_not_block_resume(tmp_path):
-    folder = tmp_path / "run"
     config = cfg.replace(cfg.RunConfig(), generations=3, duration=0.2, gep_population_size=6)
-
-    def stop(line):
-        if line["generation"] == 2:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        runner.evolve(config, folder, hooks=(stop,))
+    folder = interrupted(config, tmp_path / "run", after=2)
     log = folder / "log.jsonl"
     log.write_text(log.read_text()[:-40])  # the kill cut the last line short
     result = runner.resume(folder)
@@ -194,23 +188,13 @@ def test_resume_runs_only_task_files_this_user_ran(tmp_path):
     Your own task file, fixed since the run started, is yours: resume runs it."""
     import shutil
 
-    text = ("from emot import Task\n"
-            "def measure(trace):\n"
-            "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
-            "TASK = Task(name='stand', character='jumper', measure=measure, duration=0.2)\n")
+    text = STAND_TASK.replace("{character}", "jumper")
     mine = tmp_path / "mine" / "stand.py"
     mine.parent.mkdir()
     mine.write_text(text)
-    folder = tmp_path / "run"
     config = cfg.replace(cfg.RunConfig(), task=str(mine), generations=3,
                          gep_population_size=6)
-
-    def stop(line):
-        if line["generation"] == 1:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        runner.evolve(config, folder, hooks=(stop,))
+    folder = interrupted(config, tmp_path / "run")
     # someone else's folder: the same run, but naming a task file you never ran
     theirs = tmp_path / "theirs"
     shutil.copytree(folder, theirs)
@@ -227,6 +211,6 @@ def test_resume_runs_only_task_files_this_user_ran(tmp_path):
     code, out, err = emot("resume", theirs, "--trust", "--quiet", "--no-video", "--no-glb",
                           "--no-report")
     assert code == 0 and "code someone else wrote" in out, err
-    mine.write_text(text.replace("duration=0.2", "duration=0.2, description='fixed'"))
+    mine.write_text(text.replace("duration=0.3", "duration=0.3, description='fixed'"))
     code, _, err = emot("resume", folder, "--quiet", "--no-video", "--no-glb", "--no-report")
     assert code == 0, err

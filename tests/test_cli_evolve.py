@@ -6,6 +6,8 @@ import sys
 
 import pytest
 
+from helpers import own_character
+
 QUICK = ["--population", "6", "--generations", "2", "--duration", "0.3", "--quiet",
          "--no-video", "--no-glb", "--no-report"]
 
@@ -35,17 +37,8 @@ def test_evolve_then_config_reproduces(tmp_path):
 
 
 def test_own_character_and_task(tmp_path):
-    from emot.sim.model import character_path
-
-    xml = character_path("jumper").read_text()
-    (tmp_path / "lamp.xml").write_text(xml)
-    (tmp_path / "stand.py").write_text(
-        "from emot import Task\n"
-        "def measure(trace):\n"
-        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
-        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
-    code, out, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
-                          *QUICK, "--out", tmp_path / "run")
+    model, task = own_character(tmp_path)
+    code, out, err = emot("evolve", model, "--task", task, *QUICK, "--out", tmp_path / "run")
     assert code == 0, err
     assert "tilt" in out and "note" not in err  # the task's own character: nothing to say
 
@@ -53,17 +46,8 @@ def test_own_character_and_task(tmp_path):
 def test_the_command_line_character_wins_with_a_note(tmp_path):
     """#18: one rule: the character given on the command line runs, and it says so when
     the task names another (here one that does not even exist)."""
-    from emot.sim.model import character_path
-
-    (tmp_path / "lamp.xml").write_text(character_path("jumper").read_text())
-    (tmp_path / "stand.py").write_text(
-        "from emot import Task\n"
-        "def measure(trace):\n"
-        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
-        "TASK = Task(name='stand', character='models/worm.xml', measure=measure, "
-        "duration=0.3)\n")
-    code, _, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
-                          *QUICK, "--out", tmp_path / "run")
+    model, task = own_character(tmp_path, character="models/worm.xml")
+    code, _, err = emot("evolve", model, "--task", task, *QUICK, "--out", tmp_path / "run")
     assert code == 0, err
     (note,) = [x for x in err.splitlines() if x.startswith("emot: note:")]
     assert "lamp.xml (as given), not the task's own models/worm.xml" in note
@@ -108,13 +92,7 @@ def test_an_integrator_other_than_implicitfast_gets_a_note(tmp_path):
 
     xml = character_path("jumper").read_text()
     assert 'integrator="implicitfast"' in xml
-    (tmp_path / "lamp.xml").write_text(xml.replace('integrator="implicitfast"', ""))
-    (tmp_path / "stand.py").write_text(
-        "from emot import Task\n"
-        "def measure(trace):\n"
-        "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
-        "TASK = Task(name='stand', character='lamp.xml', measure=measure, duration=0.3)\n")
-    code, _, err = emot("evolve", tmp_path / "lamp.xml", "--task", tmp_path / "stand.py",
-                        *QUICK, "--out", tmp_path / "run")
+    model, task = own_character(tmp_path, xml=xml.replace('integrator="implicitfast"', ""))
+    code, _, err = emot("evolve", model, "--task", task, *QUICK, "--out", tmp_path / "run")
     assert code == 0, err
     assert "emot: note: the character's integrator is euler" in err

@@ -22,6 +22,7 @@ from emot.errors import EmotError
 from emot.export import controller
 from emot.run import checkpoint, runner
 from emot.run import config as cfg
+from helpers import interrupted
 
 EXAMPLES = settings(max_examples=int(os.environ.get("EMOT_FUZZ_EXAMPLES", "120")),
                     deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -36,16 +37,9 @@ values = st.recursive(
 
 @pytest.fixture(scope="module")
 def run(tmp_path_factory):
-    folder = tmp_path_factory.mktemp("fuzz") / "run"
     config = cfg.replace(cfg.RunConfig(), generations=2, duration=0.2, head=4,
                          gep_population_size=6)
-
-    def stop(line):
-        if line["generation"] == 1:
-            raise KeyboardInterrupt
-
-    with pytest.raises(KeyboardInterrupt):
-        runner.evolve(config, folder, hooks=(stop,))
+    folder = interrupted(config, tmp_path_factory.mktemp("fuzz") / "run")
     finished = folder.parent / "finished"
     runner.evolve(config, finished)
     return folder, finished

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import mujoco
 import numpy as np
 
 from emot import quality
@@ -95,11 +96,13 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
     if xml is None and config.character and _differs(config.character, task.character):
         warnings.warn(EmotNote(f"the character is {config.character} (as given), not the "
                                f"task's own {task.character}"), stacklevel=2)
-    if xml is None:
+    new_run = xml is None
+    if new_run:
         xml = load(config.character or task.character, task.senses).xml
-        _note_integrator(xml)
     # exactly what is simulated, and what the run folder's model.xml holds
     character = from_xml(xml, str(folder / "model.xml"), task.senses)
+    if new_run:
+        _note_integrator(character.model)
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,
                       n_genes=character.model.nu, n_constants=config.constants,
                       constant_range=config.constant_range,
@@ -149,12 +152,10 @@ def is_run_folder(folder: Path) -> bool:
     return (folder / MARKER).exists() or all((folder / n).exists() for n in _LAYOUT)
 
 
-def _note_integrator(xml: str) -> None:
+def _note_integrator(model: mujoco.MjModel) -> None:
     """Velocity motors with a force range are stable with MuJoCo's implicit integrators
     (the README's contract); another one runs, with a note."""
-    import mujoco
-
-    integrator = mujoco.MjModel.from_xml_string(xml).opt.integrator
+    integrator = model.opt.integrator
     if integrator not in (mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
                           mujoco.mjtIntegrator.mjINT_IMPLICIT):
         name = mujoco.mjtIntegrator(integrator).name.removeprefix("mjINT_").lower()

@@ -1,0 +1,46 @@
+"""What several tests set up the same way: a user's own character and task, an interrupted
+run, a Python snippet in a fresh interpreter."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from emot.sim.model import character_path
+
+STAND_TASK = ("from emot import Task\n"
+              "def measure(trace):\n"
+              "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
+              "TASK = Task(name='stand', character='{character}', measure=measure, "
+              "duration=0.3)\n")
+
+
+def own_character(folder: Path, task_file: str = "stand.py", character: str = "lamp.xml",
+                  xml: str | None = None) -> tuple[Path, Path]:
+    """A copy of the Jumper as the user's own MJCF (or `xml`) and a task file naming
+    `character`: (character path, task path)."""
+    model = folder / "lamp.xml"
+    model.write_text(character_path("jumper").read_text() if xml is None else xml)
+    task = folder / task_file
+    task.write_text(STAND_TASK.replace("{character}", character))
+    return model, task
+
+
+def interrupted(config, folder: Path, after: int = 1) -> Path:
+    """`folder` holding a run stopped (as by Ctrl-C) after generation `after`."""
+    from emot.run import runner
+
+    def stop(line):
+        if line["generation"] == after:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(config, folder, hooks=(stop,))
+    return folder
+
+
+def fresh_python(code: str) -> str:
+    """What `code` prints in a new interpreter (stripped)."""
+    return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True).stdout.strip()
