@@ -116,3 +116,31 @@ def test_ferreira_experiments_quick_mode() -> None:
         assert r[2].strip() == "10"
         assert 0.0 <= float(r[3].split()[0]) <= 1.0
     assert float(rows[0][3].split()[0]) >= 0.8  # SR: Ferreira's 1.00, easily reached
+
+
+JUMPER_COPY = "from emot.tasks.jumper import *  # noqa\n"
+
+
+def test_rekey_files_a_reproduced_run_under_its_new_key_and_only_then(tmp_path: Path) -> None:
+    from emot.run.sweep import rekey
+
+    task = tmp_path / "hop.py"
+    task.write_text(JUMPER_COPY)
+    config = cfg.replace(TINY, task=str(task))
+    first = run_sweep([config], tmp_path)[0]
+    task.write_text("# a comment changes the key, not the result\n" + JUMPER_COPY)
+    assert key(config) != first["key"]
+    assert rekey(tmp_path, say=lambda _: None) == 1
+    assert not (tmp_path / "results" / f"{first['key']}.json").exists()
+    assert (tmp_path / "runs" / key(config) / "best.json").exists()
+    again = run_sweep([config], tmp_path)[0]  # found, not run again
+    assert again["rekeyed_from"] == [first["key"]]
+    _same_result({**first, "key": key(config)}, again)
+
+    moved_key = key(config)  # a score that changes the result: not reproduced, stays put
+    task.write_text(JUMPER_COPY + "import dataclasses\n"
+                    "TASK = dataclasses.replace(TASK, score=lambda m, c: 2 * m['distance'])\n")
+    said = []
+    assert rekey(tmp_path, say=said.append) == 0
+    assert "not reproduced" in said[0]
+    assert (tmp_path / "results" / f"{moved_key}.json").exists()

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from emot.run import config as cfg
-from emot.run.sweep import cached, run_sweep
+from emot.run.sweep import cached, rekey, run_sweep
 from emot.tasks.loader import load_task
 
 HERE = Path(__file__).resolve().parent
@@ -47,7 +47,8 @@ def table(task: str, summaries: list[dict[str, Any]]) -> str:
     """One row per run: the quality numbers, the task's own measure of its safety rule,
     both verdicts."""
     module = sys.modules[load_task(task).measure.__module__]
-    safety = "head_hits" if task == "jumper" else "trunk_touches"
+    first = summaries[0]["final"]["measures"] if summaries else {}
+    safety = "head_hits" if "head_hits" in first else "trunk_touches"
     head = ["seed", *(c[1] for c in COLUMNS), "root jerk (RMS)", safety.replace("_", " "),
             "animator-grade", "old notion", "CPU"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -75,7 +76,12 @@ def main() -> None:
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")
+    p.add_argument("--rekey", action="store_true",
+                   help="first file cached runs that the current code reproduces under "
+                        "their new keys (after edits that change no result)")
     a = p.parse_args()
+    if a.rekey:
+        rekey(a.root.resolve())
     for task in a.tasks:
         cs = configs(task, seeds(a.seeds), a.population)
         if a.report:

@@ -424,9 +424,10 @@ def _per_scenario(run: Run, ev: Evaluation, i: int) -> list[dict[str, Any]]:
     return out
 
 
-def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
-    """Write trajectory.npz, then best.json (last: its presence means "finished", so a
-    kill between the two leaves a run that resume continues); return the result."""
+def fitness_block(run: Run, ev: Evaluation, index: int, trace: Trace) -> dict[str, Any]:
+    """best.json's fitness: the score, the measures (mean over the scenarios), success (in
+    every scenario), the motion quality of `trace` (the best's motion) and, with several
+    scenarios, each one's measures and success."""
     measures = {k: float(v) for k, v in _mean_measures(ev, index).items()}
     per = _per_scenario(run, ev, index)
     if run.task.success is None:
@@ -435,14 +436,21 @@ def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
         success = all(s["success"] for s in per)
     else:
         success = bool(np.all(run.task.success(_mean_measures(ev, index))))
-    trace = best_motion(run, best)
     fitness = {"standardized": float(ev.fitness[index]),
                "adjusted": float(adjusted(ev.fitness[index:index + 1])[0]),
-               "measures": measures,  # the mean over the scenarios
+               "measures": measures,
                "success": success,
                "quality": judge_motion(run, trace)}
     if len(per) > 1:
         fitness["scenarios"] = per
+    return fitness
+
+
+def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
+    """Write trajectory.npz, then best.json (last: its presence means "finished", so a
+    kill between the two leaves a run that resume continues); return the result."""
+    trace = best_motion(run, best)
+    fitness = fitness_block(run, ev, index, trace)
     content = controller.controller_dict(
         run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
         run.sim.control_interval, run.duration, fitness, run.sim.frame_every, run.task.name)

@@ -103,6 +103,40 @@ def refresh(root: str | Path) -> int:
     return count
 
 
+def rekey(root: str | Path, say: Callable[[str], None] = print) -> int:
+    """File each finished run whose key changed (the task's or the model's text was edited)
+    under its new key, if the code as it is now reproduces it (emot.run.verify); returns how
+    many moved. A run that is not reproduced stays where it is, so the next sweep runs it
+    again."""
+    from emot.run.verify import reproduced
+
+    root = Path(root)
+    moved = 0
+    for path in sorted((root / "results").glob("*.json")):
+        folder = root / "runs" / path.stem
+        if not (folder / "best.json").exists() or not (folder / "checkpoint").exists():
+            continue
+        new = key(cfg.load(folder / "config.toml"))
+        if new == path.stem:
+            continue
+        if (root / "results" / f"{new}.json").exists():
+            say(f"{path.stem}: {new} is already there; left as it is")
+            continue
+        why = reproduced(folder)
+        if why is not None:
+            say(f"{path.stem}: not reproduced ({why}); a sweep runs it again")
+            continue
+        folder.rename(root / "runs" / new)
+        summary = json.loads(path.read_text())
+        summary["key"] = new
+        summary["rekeyed_from"] = [*summary.get("rekeyed_from", []), path.stem]
+        _store(root, summary)
+        path.unlink()
+        say(f"{path.stem} -> {new}: reproduced")
+        moved += 1
+    return moved
+
+
 def cached(root: Path, config: cfg.RunConfig) -> dict[str, Any] | None:
     path = root / "results" / f"{key(config)}.json"
     if not path.exists():
