@@ -22,11 +22,19 @@ def imports(path: Path) -> set[str]:
 def test_gep_imports_only_numpy_and_numba():
     allowed = {"numpy", "numba", "sympy"}  # sympy only inside export's functions
     for path in (SRC / "gep").glob("*.py"):
+        if path.name == "estimator.py":  # scikit-learn's interface: the one optional extra
+            continue
         for name in imports(path):
             top = name.split(".")[0]
             ok = (top in allowed or top in sys.stdlib_module_names or name.startswith("emot.gep")
                   or name in ("emot.errors", "emot._numba_cache"))
             assert ok, (path, name)
+
+
+def test_gep_loads_scikit_learn_only_for_the_estimator():
+    assert fresh_python("import sys, emot.gep; print('sklearn' in sys.modules)") == "False"
+    assert fresh_python("import sys; from emot.gep import GepRegressor; "
+                        "print('sklearn' in sys.modules)") == "True"
 
 
 def test_sympy_is_imported_lazily():

@@ -62,3 +62,11 @@ def test_the_python_api_example_runs(workdir, monkeypatch):
     exec(compile(block, "README.md", "exec"), {})  # the example as written
     assert (workdir / "runs" / "j1" / "best.json").exists()
     assert (workdir / "runs" / "j1" / "report.html").exists()
+
+
+def test_the_regressor_example_runs(capsys):
+    pytest.importorskip("sklearn")
+    (block,) = [b for b in blocks("python") if "GepRegressor" in b]
+    exec(compile(block, "README.md", "exec"), {})  # as written: the defaults fit it
+    first = capsys.readouterr().out.splitlines()[0]
+    assert float(first.split()[0]) > 0.9999

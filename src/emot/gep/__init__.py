@@ -12,10 +12,20 @@ from emot.gep.genome import GenomeSpec, Population, random_population, validate
 from emot.gep.karva import Programs, compile_population
 from emot.gep.regression import RegressionProblem, run_regression
 
+
+def __getattr__(name: str):  # PEP 562: the estimator needs scikit-learn, the engine does not
+    if name == "GepRegressor":
+        from emot.gep.estimator import GepRegressor
+
+        return GepRegressor
+    raise AttributeError(f"module 'emot.gep' has no attribute {name!r}")
+
+
 __all__ = [
     "Engine",
     "GenomeSpec",
     "GepConfig",
+    "GepRegressor",
     "GepState",
     "Population",
     "Programs",

@@ -90,8 +90,10 @@ def link_text(texts: list[Text], link: str) -> str:
     return acc[0]
 
 
-def gene_sympy(spec: GenomeSpec, gene: np.ndarray, dc=None, constants=None) -> Any:
-    """The gene as a sympy expression (protected functions shown in their plain forms)."""
+def gene_sympy(spec: GenomeSpec, gene: np.ndarray, dc=None, constants=None,
+               exact: bool = False) -> Any:
+    """The gene as a sympy expression: protected functions in their plain forms, or with
+    `exact` as the functions the kernels compute (e.g. div's guard as a Piecewise)."""
     import sympy as sp
 
     root = build_tree(spec, gene)
@@ -101,7 +103,8 @@ def gene_sympy(spec: GenomeSpec, gene: np.ndarray, dc=None, constants=None) -> A
     def expr(node: Node) -> Any:
         if node.symbol < spec.n_functions:
             args = [expr(c) for c in node.children]
-            return spec.primitives[node.symbol].sympy(sp, *args)
+            prim = spec.primitives[node.symbol]
+            return prim.sympy_exact(sp, *args) if exact else prim.sympy(sp, *args)
         if node.symbol == spec.constant_symbol:
             v = values[node.position]
             return sp.Integer(int(v)) if spec.integer_constants else sp.Float(v)
@@ -122,7 +125,7 @@ def to_latex(expression: Any) -> str:
     return sp.latex(expression)
 
 
-def link_sympy(expressions: list[Any], link: str) -> Any:
+def link_sympy(expressions: list[Any], link: str, exact: bool = False) -> Any:
     """Genes joined left to right by the linking function's sympy form."""
     import sympy as sp
 
@@ -131,5 +134,5 @@ def link_sympy(expressions: list[Any], link: str) -> Any:
     prim = lookup(link)
     acc = expressions[0]
     for e in expressions[1:]:
-        acc = prim.sympy(sp, acc, e)
+        acc = prim.sympy_exact(sp, acc, e) if exact else prim.sympy(sp, acc, e)
     return acc
