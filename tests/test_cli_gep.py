@@ -52,8 +52,11 @@ def test_regress_json(sr_csv):
     result = json.loads(out)
     assert set(result) == {"runs", "successes", "success_rate", "median_success_generation",
                            "best_expression", "best_fitness", "max_fitness",
-                           "evaluations_per_second"}
+                           "evaluations", "evaluations_per_second"}
     assert result["runs"] == 3 and result["max_fitness"] == 1000.0
+    code, out, err = run("regress", str(sr_csv), "--target", "y", "--runs", "3", "--json",
+                         "--generations", "20", "--all-generations")
+    assert json.loads(out)["evaluations"] == 3 * 21 * 30  # no run stopped at its success
     assert result["evaluations_per_second"] > 0
 
 

@@ -133,3 +133,44 @@ def test_fused_tell_equals_the_kernels_one_by_one(selection_kind):
         for f in ("genes", "dc", "constants"):
             assert np.array_equal(getattr(a.population, f), getattr(b.population, f))
         state = a
+
+
+@pytest.mark.parametrize("selection_kind", ["roulette", "tournament"])
+@pytest.mark.parametrize("constants", [0, 4])
+@pytest.mark.parametrize("stop", [True, False])
+def test_a_whole_compiled_run_equals_the_stepwise_run(selection_kind, constants, stop):
+    """run_regression (one compiled call per run) against one Python step per generation:
+    every generation's best, the best individual, the success generation, the counts and
+    the caller's Generator afterwards."""
+    from emot.gep.regression import run_regression_stepwise
+
+    spec = GenomeSpec(("add", "sub", "mul", "div"), ("a",), head=6, n_genes=3,
+                      n_constants=constants)
+    engine = Engine(spec, GepConfig(population_size=30, selection=selection_kind,
+                                    mutation=0.051, elites=2))
+    problem = RegressionProblem(SR[:, :1], SR[:, 1], relative=constants > 0)
+    for seed in range(4):
+        r1, r2 = np.random.default_rng(seed), np.random.default_rng(seed)
+        a = run_regression(r1, engine, problem, 25, stop_on_success=stop)
+        b = run_regression_stepwise(r2, engine, problem, 25, stop_on_success=stop)
+        assert a.best_per_generation == b.best_per_generation
+        assert (a.success_generation, a.generations, a.evaluations, a.best_fitness) == (
+            b.success_generation, b.generations, b.evaluations, b.best_fitness)
+        for x, y in zip((a.best.genes, a.best.dc, a.best.constants),
+                        (b.best.genes, b.best.dc, b.best.constants), strict=True):
+            assert np.array_equal(x, y)
+        assert r1.bit_generator.state == r2.bit_generator.state
+
+
+RECORDED_SEED5 = {"success": 15, "first8": [78.751623, 95.675536, 95.675536, 97.175795,
+                                             239.289604, 247.50008, 247.50008, 276.35308]}
+
+
+def test_regression_results_are_the_ones_before_the_compiled_run():
+    """Recorded with the stepwise loop before run_regression became one compiled call
+    (the engine's draws unchanged): SR, seed 5, roulette, every generation run."""
+    engine = sr_engine()
+    problem = RegressionProblem(SR[:, :1], SR[:, 1])
+    r = run_regression(np.random.default_rng(5), engine, problem, 30, stop_on_success=False)
+    assert r.success_generation == RECORDED_SEED5["success"]
+    assert [round(v, 6) for v in r.best_per_generation[:8]] == RECORDED_SEED5["first8"]

@@ -180,6 +180,9 @@ def _add_regress(sub: argparse._SubParsersAction) -> None:
     rg.add_argument("--dc-mutation", type=_rate, default=None,
                     help="default: the mutation rate")
     rg.add_argument("--runs", type=int, default=1)
+    rg.add_argument("--all-generations", action="store_true",
+                    help="run every generation (default: a run stops at its first perfect "
+                         "solution, as Ferreira counts successes)")
     rg.add_argument("--seed", type=int, default=0)
     rg.add_argument("--json", action="store_true")
     rg.set_defaults(handler=regress)
@@ -230,7 +233,7 @@ def regress(args: argparse.Namespace) -> int:
     problem = RegressionProblem(cases, target, args.selection_range, args.precision,
                                 args.fitness == "relative", lookup(args.link).name)
     result = regression_runs(Engine(spec, config), problem, args.generations, args.runs,
-                             args.seed)
+                             args.seed, not args.all_generations)
     if args.json:
         print(json.dumps(result))
     else:
@@ -240,12 +243,12 @@ def regress(args: argparse.Namespace) -> int:
 
 
 def regression_runs(engine: Engine, problem: RegressionProblem, generations: int, runs: int,
-                    seed: int) -> dict:
+                    seed: int, stop_on_success: bool = True) -> dict:
     """R independent runs (seeds spawned from `seed`) and their summary."""
     seeds = np.random.SeedSequence(seed).spawn(runs)
     start = time.perf_counter()
-    results = [run_regression(np.random.default_rng(s), engine, problem, generations)
-               for s in seeds]
+    results = [run_regression(np.random.default_rng(s), engine, problem, generations,
+                              stop_on_success) for s in seeds]
     elapsed = time.perf_counter() - start
     wins = [r.success_generation for r in results if r.success_generation is not None]
     best = max(results, key=lambda r: r.best_fitness)
@@ -261,6 +264,7 @@ def regression_runs(engine: Engine, problem: RegressionProblem, generations: int
         "best_expression": formula.link_text(texts, problem.link),
         "best_fitness": best.best_fitness,
         "max_fitness": problem.max_fitness,
+        "evaluations": sum(r.evaluations for r in results),
         "evaluations_per_second": sum(r.evaluations for r in results) / elapsed,
     }
 

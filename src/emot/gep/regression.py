@@ -15,7 +15,7 @@ import numba
 import numpy as np
 
 from emot.errors import EmotError
-from emot.gep.algorithm import Engine
+from emot.gep.algorithm import Engine, _tell_kernel
 from emot.gep.evaluate import _cases, _link, evaluate_cases, link
 from emot.gep.fitness import _ferreira, ferreira_fitness
 from emot.gep.genome import Population
@@ -116,7 +116,81 @@ class RegressionRun:
 
 def run_regression(rng: np.random.Generator, engine: Engine, problem: RegressionProblem,
                    generations: int, stop_on_success: bool = True) -> RegressionRun:
-    """Evolve for `generations` reproductions (generation 0 is the initial population)."""
+    """Evolve for `generations` reproductions (generation 0 is the initial population).
+
+    The whole run is one compiled call (`run_regression_stepwise`, one Python step per
+    generation, is its oracle): the same draws from `rng`, the same result, and `rng` left
+    where the stepwise run leaves it."""
+    state = engine.init(rng)
+    saved = rng.bit_generator.state
+    seeds = np.asarray(rng.bit_generator.random_raw(max(generations, 1)), np.uint64)
+    spec, c, pop = engine.spec, engine.config, state.population
+    lo, hi = spec.constant_range
+    history = np.empty(generations + 1)
+    best = pop.take(np.array([0]))
+    evaluated, success = _run_kernel(
+        seeds, pop.genes.copy(), pop.dc.copy(), pop.constants.copy(), spec.has_constants,
+        generations, stop_on_success,
+        problem.max_fitness, 1e-9 * problem.max_fitness, spec.arities, spec.opcodes,
+        spec.n_functions, spec.constant_symbol, problem.cases, problem.target,
+        lookup(problem.link).opcode, problem.selection_range, problem.precision,
+        problem.relative, c.elites, c.selection == "tournament", c.tournament_size, spec.head,
+        spec.n_symbols, spec.head_function_probability, spec.n_constants, lo, hi,
+        spec.integer_constants, engine._rates, engine._lengths, c.tuning_scale,
+        history, best.genes, best.dc, best.constants)
+    rng.bit_generator.state = saved  # as many draws as the stepwise run made: one per tell
+    if evaluated > 1:
+        rng.bit_generator.random_raw(evaluated - 1)
+    hist = tuple(float(v) for v in history[:evaluated])
+    return RegressionRun(best, float(np.max(history[:evaluated])), problem.max_fitness,
+                         None if success < 0 else int(success), evaluated,
+                         evaluated * pop.size, hist)
+
+
+@numba.njit(cache=True)
+def _run_kernel(seeds, genes, dc, constants, has_constants, generations, stop_on_success,
+                max_fitness,
+                tolerance, arities, opcodes, n_functions, constant_symbol, cases, target,
+                link_opcode, selection_range, precision, relative, n_elites, tournament,
+                tournament_size, head, n_symbols, fprob, n_constants, lo, hi, integer, rates,
+                lengths, tuning_scale, history, best_genes, best_dc, best_constants):
+    """run_regression_stepwise's loop, generation for generation: returns (generations
+    evaluated, first successful generation or -1); writes history and the best."""
+    fit = np.empty(genes.shape[0])
+    no_dc = np.zeros((genes.shape[0], genes.shape[1], 1), np.int16)  # fitness needs one slot
+    no_constants = np.zeros((genes.shape[0], genes.shape[1], 1))
+    best_fit, success = -np.inf, -1
+    for generation in range(generations + 1):
+        fdc, fconstants = (dc, constants) if has_constants else (no_dc, no_constants)
+        _fused_fitness(genes, fdc, fconstants, arities, opcodes, n_functions, constant_symbol,
+                       cases, target, link_opcode, selection_range, precision, relative, fit)
+        i = np.argmax(fit)
+        history[generation] = fit[i]
+        if fit[i] > best_fit:
+            best_fit = fit[i]
+            best_genes[0] = genes[i]
+            best_dc[0] = dc[i]
+            best_constants[0] = constants[i]
+        if success < 0 and fit[i] >= max_fitness - tolerance:
+            success = generation
+            if stop_on_success:
+                return generation + 1, success
+        if generation < generations:
+            std = max_fitness - fit
+            elites = np.argsort(std, kind="mergesort")[:n_elites]  # stable, as tell's
+            state = np.array([seeds[generation]], np.uint64)
+            genes, dc, constants = _tell_kernel(
+                state, genes, dc, constants, fit.copy(), elites, tournament, tournament_size,
+                head, n_functions, n_symbols, fprob, n_constants, lo, hi, integer, rates,
+                lengths, tuning_scale)
+    return generations + 1, success
+
+
+def run_regression_stepwise(rng: np.random.Generator, engine: Engine,
+                            problem: RegressionProblem, generations: int,
+                            stop_on_success: bool = True) -> RegressionRun:
+    """One Python step per generation through the engine's public ask/tell (the oracle of
+    `run_regression`)."""
     state = engine.init(rng)
     best, best_fit, success, history, evaluations = None, -np.inf, None, [], 0
     tolerance = 1e-9 * problem.max_fitness
