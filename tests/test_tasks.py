@@ -102,12 +102,36 @@ def test_madzias_success_needs_walking_and_standing():
     from emot.tasks import madzia
 
     good = {"distance": 0.02, "trunk_touches": 0.0, "tilt": 5.0, "still": 0.01,
-            "root_speed": 0.01, "chatter": 0.5, "penetration": 0.003, "airborne": 0.01}
+            "root_speed": 0.01, "chatter": 0.5, "penetration": 0.003, "airborne": 0.01,
+            "trunk_on_box": 0.0}
     m = {k: np.array([v]) for k, v in good.items()}
     assert madzia.success(m)[0]
-    for k, v in {"airborne": 0.15, "tilt": 40.0, "still": 1.0, "trunk_touches": 3}.items():
+    for k, v in {"airborne": 0.15, "tilt": 40.0, "still": 1.0, "trunk_touches": 3,
+                 "trunk_on_box": 4}.items():
         assert not madzia.success({**m, k: np.array([v])})[0], k
     assert madzia.paper_success({**m, "airborne": np.array([0.15])})[0]
+
+
+def test_madzia_lying_on_the_box_is_seen_by_her_trunk_box_sensor():
+    """The trunk set down on the box (as seed 6 of experiments/quality ended) touches it;
+    standing at the start, it does not."""
+    import mujoco
+
+    from emot.sim.model import character_path
+
+    model = mujoco.MjModel.from_xml_path(str(character_path("madzia")))
+    data = mujoco.MjData(model)
+    sensor = model.sensor("trunk_box")
+    mujoco.mj_forward(model, data)
+    assert data.sensordata[sensor.adr[0]] == 0
+    trunk = model.joint(model.body("trunk").jntadr[0])
+    box = np.array(data.xpos[model.body("box").id])
+    data.qpos[trunk.qposadr[0]:trunk.qposadr[0] + 3] = box + np.array([0, 0, 0.06 + 0.03])
+    found = 0
+    for _ in range(20):
+        mujoco.mj_step(model, data)
+        found += data.sensordata[sensor.adr[0]] > 0
+    assert found > 0
 
 
 @pytest.mark.parametrize("task", ["jumper", "madzia"])

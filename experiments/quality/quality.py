@@ -49,8 +49,10 @@ def table(task: str, summaries: list[dict[str, Any]]) -> str:
     module = sys.modules[load_task(task).measure.__module__]
     first = summaries[0]["final"]["measures"] if summaries else {}
     safety = "head_hits" if "head_hits" in first else "trunk_touches"
+    on_box = "trunk_on_box" in first
     head = ["seed", *(c[1] for c in COLUMNS), "root jerk (RMS)", safety.replace("_", " "),
-            "animator-grade", "old notion", "CPU"]
+            *(["trunk on the box, last s"] if on_box else []), "animator-grade",
+            "old notion", "CPU"]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     new = old = 0
     for s in summaries:
@@ -60,7 +62,9 @@ def table(task: str, summaries: list[dict[str, Any]]) -> str:
         new, old = new + ok_new, old + ok_old
         jerk = s["final"]["quality"]["values"]["jerk"]
         cells = [str(s["config"]["seed"]), *(fmt(m[k]) for k, _, fmt in COLUMNS),
-                 f"{jerk:.0f} m/s³", f"{m[safety]:.0f}", "**yes**" if ok_new else "no",
+                 f"{jerk:.0f} m/s³", f"{m[safety]:.0f}",
+                 *([f"{m['trunk_on_box']:.0f} frames"] if on_box else []),
+                 "**yes**" if ok_new else "no",
                  "yes" if ok_old else "no", f"{s.get('cpu_s', 0) / 60:.1f} min"]
         lines.append("| " + " | ".join(cells) + " |")
     n = len(summaries)

@@ -126,6 +126,8 @@
     <!-- where the box is, seen from the trunk -->
     <framepos name="box" objtype="body" objname="box" reftype="body" refname="trunk"/>
     <contact name="trunk_floor" geom1="trunk" geom2="floor" data="found" reduce="mindist"/>
+    <!-- standing over the box, not lying on it (the fitness and success only) -->
+    <contact name="trunk_box" geom1="trunk" geom2="box" data="found" reduce="mindist"/>
     <!-- the whole spider against the scene: contacts and the deepest one (emot.quality) -->
     <contact name="ground" subtree1="trunk" body2="world" data="found dist" reduce="mindist"/>
   </sensor>

@@ -12,7 +12,9 @@ strength of muscles very carefully so as to prevent it from jumping"). Each term
 - normalized distance: horizontal distance from the trunk's centre to the box's centre at
   the end, / the initial one (the box may move: the paper's spider pushed it);
 - safety: the trunk touched the floor in any frame (`trunk_floor` contact sensor);
-- pose (equilibrium): the trunk's tilt at the end, 0 at 0°, 1 at 60°;
+- pose (equilibrium, "stands up over the box"): the trunk's tilt at the end, 0 at 0°, 1 at
+  60°; 1 as well if the trunk rests on the box (touches it in the last second: lying on
+  the box is not standing over it);
 - velocity sum (standing, not still walking): the fastest joint (and the trunk's rotation)
   over the last second, log scale from 0.05 rad/s (0) to 20 rad/s (1), with the trunk's
   speed (m/s) on the same scale;
@@ -22,7 +24,8 @@ strength of muscles very carefully so as to prevent it from jumping"). Each term
   2.5 %, 1 at 20 %).
 
 Success (animator-grade): the trunk over the box (within 5 % of the start distance), tilted
-at most 30°, never touching the floor, every joint slower than 0.05 rad/s and the trunk
+at most 30°, never touching the floor, not resting on the box (no trunk-box contact in the
+last second), every joint slower than 0.05 rad/s and the trunk
 slower than 0.05 m/s over the last second, fewer than 2 fast reversals per second, never
 deeper than 1 cm into the floor, and all four feet off the ground together in under 5 % of
 the frames. `paper_success` keeps the old notion (within 5 %, the trunk never touched).
@@ -32,7 +35,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from emot.quality import Thresholds
+from emot.quality import Thresholds, last_window
 from emot.tasks import terms
 from emot.tasks.base import Context, Measures, Task, TaskTrace
 
@@ -48,6 +51,8 @@ def measure(trace: TaskTrace) -> Measures:
     return {
         "distance": end / np.maximum(start, 1e-9),
         "trunk_touches": terms.contact_frames(trace.sensor("trunk_floor")),
+        "trunk_on_box": terms.contact_frames(
+            trace.sensor("trunk_box")[:, last_window(trace.time)]),
         **terms.motion_quality(trace),
     }
 
@@ -59,13 +64,15 @@ def score(m: Measures, context: Context) -> np.ndarray:
     sinking = log_scale(m["penetration"], 0.005, 0.02)
     hops = log_scale(m["airborne"], 0.025, 0.2)
     style = np.where(m["trunk_touches"] > 0, 1.0,
-                     0.2 * (clamp(m["tilt"] / 60.0) + velocity + chatter + sinking + hops))
+                     0.2 * (np.maximum(clamp(m["tilt"] / 60.0), m["trunk_on_box"] > 0)
+                            + velocity + chatter + sinking + hops))
     return m["distance"] + context.phase * style
 
 
 def success(m: Measures) -> np.ndarray:
-    """Animator-grade: over the box, upright, standing still, walking, never on the trunk."""
-    ok = (m["distance"] <= 0.05) & (m["trunk_touches"] == 0)
+    """Animator-grade: over the box, upright, standing still on her legs, walking, never on
+    the trunk."""
+    ok = (m["distance"] <= 0.05) & (m["trunk_touches"] == 0) & (m["trunk_on_box"] == 0)
     for passed in QUALITY.judge(m).values():
         if passed is not None:
             ok = ok & passed
