@@ -119,6 +119,7 @@ def edit_best(folder, tmp_path, change):
     (lambda b: next(t for t in b["terminals"].values() if t["kind"] == "sensor").update(
         index=9999), "channels, not 10000"),
     (lambda b: b.update(duration=1e9), "would record"),
+    (lambda b: b.update(files=5), "files must map file names"),
 ])
 def test_a_damaged_controller_file_is_named_on_replay(finished, tmp_path, change, message):
     copy = edit_best(finished, tmp_path, change)
@@ -126,6 +127,19 @@ def test_a_damaged_controller_file_is_named_on_replay(finished, tmp_path, change
     code, _, err = emot("replay", copy, "--formats", "")
     assert message in one_line(code, err)
     assert (copy / "trajectory.npz").read_bytes() == before
+
+
+def test_a_controller_is_refused_on_a_model_that_changed_since(finished, tmp_path):
+    """best.json records the sha256 of the model.xml it was evolved on."""
+    copy = edit_best(finished, tmp_path, lambda b: None)
+    assert set(json.loads((copy / "best.json").read_text())["files"]) == {"model.xml"}
+    model = copy / "model.xml"
+    model.write_text(model.read_text().replace('rgba="', 'rgba=" ', 1))
+    before = {p.name: p.read_bytes() for p in copy.iterdir() if p.is_file()}
+    for command in (["replay", copy, "--formats", ""], ["report", copy, "--force"]):
+        code, _, err = emot(*command)
+        assert "changed since best.json was written" in one_line(code, err)
+    assert before == {p.name: p.read_bytes() for p in copy.iterdir() if p.is_file()}
 
 
 @pytest.mark.parametrize(("toml", "message"), [

@@ -254,6 +254,11 @@ def test_the_report_shows_the_function_that_runs():
                                         "expression": "ifneg(t, div(a, mid_pos[1]), a)"}]})[0]
     assert long["simplified"] == "" or "Piecewise" in long["simplified"]
     assert "\\mathrm{mid\\_pos}_{1}" in long["latex"]
+    # #14: a head-3000 gene (34,000 characters) took minutes in sympy; now text only
+    huge = " + ".join(["div(a, t)"] * 500)
+    (row,) = formulas({**best, "genes": [{"actuator": "k0", "expression": huge}]})
+    assert row["expression"] == huge and row["simplified"] == ""
+    assert row["latex"] == f"(too long to typeset: {len(huge):,} characters)"
 
 
 def test_every_scenario_is_visible_in_the_result(tmp_path):

@@ -3,7 +3,7 @@
 (`paper_success`), with the six quality numbers per seed.
 
     .venv/bin/python experiments/quality/quality.py [jumper] [madzia] [--seeds 1-10]
-        [--population N] [--workers N] [--report]
+        [--population N] [--generations G] [--workers N] [--report] [--rekey]
 
 Runs are cached in experiments/quality/results (summaries, committed) and runs/ (run
 folders, ignored) by emot.run.sweep, so a second call only reports; `--report` never runs.
@@ -38,9 +38,11 @@ def seeds(text: str) -> list[int]:
     return list(range(int(lo), int(hi or lo) + 1))
 
 
-def configs(task: str, seed_list: list[int], population: int | None) -> list[cfg.RunConfig]:
-    return [cfg.replace(cfg.RunConfig(), task=task, seed=s, gep_population_size=population)
-            for s in seed_list]
+def configs(task: str, seed_list: list[int], population: int | None,
+            generations: int | None = None) -> list[cfg.RunConfig]:
+    base = cfg.RunConfig()
+    return [cfg.replace(base, task=task, seed=s, gep_population_size=population,
+                        generations=generations or base.generations) for s in seed_list]
 
 
 def table(task: str, summaries: list[dict[str, Any]]) -> str:
@@ -77,6 +79,7 @@ def main() -> None:
     p.add_argument("tasks", nargs="*", default=["jumper", "madzia"])
     p.add_argument("--seeds", default="1-10")
     p.add_argument("--population", type=int, default=None)
+    p.add_argument("--generations", type=int, default=None)
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")
@@ -87,7 +90,7 @@ def main() -> None:
     if a.rekey:
         rekey(a.root.resolve())
     for task in a.tasks:
-        cs = configs(task, seeds(a.seeds), a.population)
+        cs = configs(task, seeds(a.seeds), a.population, a.generations)
         if a.report:
             summaries = [s for s in (cached(a.root.resolve(), c) for c in cs) if s]
         else:

@@ -9,6 +9,7 @@ duration and output clipping. Loading never executes anything: expressions are p
 
 from __future__ import annotations
 
+import hashlib
 import inspect
 import json
 from collections.abc import Callable
@@ -89,7 +90,26 @@ def read(path: Path) -> dict[str, Any]:
         got = content.get("format") if isinstance(content, dict) else None
         raise EmotError(f"{path}: format {got!r}; this emot reads {FORMAT!r}")
     _check(path, content)
+    _check_model(Path(path), content)
     return content
+
+
+def _check_model(path: Path, content: dict[str, Any]) -> None:
+    """best.json records the digest of the model.xml it was evolved with (since #14); a
+    controller is only meaningful on that model."""
+    files = content.get("files")
+    if files is None:
+        return
+    if not isinstance(files, dict) or not all(isinstance(v, str) for v in files.values()):
+        raise EmotError(f"{path}: files must map file names to sha256 digests")
+    model = path.parent / str(content.get("model", "model.xml"))
+    want = files.get("model.xml")
+    if want is None or not model.is_file():
+        return
+    if hashlib.sha256(model.read_bytes()).hexdigest() != want:
+        raise EmotError(f"{model} changed since {path.name} was written: the controller was "
+                        f"evolved on the original; put it back, or remove \"files\" from "
+                        f"{path.name} to accept the change")
 
 
 def _check(path: Path, c: dict[str, Any]) -> None:

@@ -23,6 +23,9 @@ from emot.export.trajectory import Trajectory
 
 HERE = Path(__file__).resolve().parent
 SIMPLIFY_BUDGET = 80  # sympy operations; bigger formulas are shown as they are
+# characters of a gene's expression above which it is shown as text only: sympy's trees and
+# KaTeX grow much faster than the text (head 3000: 34,000 characters took minutes)
+TYPESET_BUDGET = 4000
 
 
 def _player_data(traj: Trajectory, fps: float) -> dict[str, Any]:
@@ -94,6 +97,10 @@ def formulas(best: dict[str, Any]) -> list[dict[str, str]]:
     out = []
     for gene in best["genes"]:
         text = gene["expression"]
+        if len(text) > TYPESET_BUDGET:
+            out.append({"actuator": gene["actuator"], "expression": text, "simplified": "",
+                        "latex": f"(too long to typeset: {len(text):,} characters)"})
+            continue
         closure = controller.parse_expression(text, set(functions), set(terminals))
         try:
             exact = _sympy_of(text, terminals, functions)

@@ -446,14 +446,24 @@ def fitness_block(run: Run, ev: Evaluation, index: int, trace: Trace) -> dict[st
     return fitness
 
 
+def controller_content(run: Run, best: Population, fitness: dict[str, Any]) -> dict[str, Any]:
+    """best.json: the controller file of `best`, with the digest of the model.xml it was
+    evolved on (readers refuse a model.xml that changed since). config.toml's is left out:
+    it holds settings that change no result (threads), and best.json must not differ."""
+    content = controller.controller_dict(
+        run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
+        run.sim.control_interval, run.duration, fitness, run.sim.frame_every, run.task.name)
+    model = (run.files or checkpoint.digests(run.folder))["model.xml"]
+    content["files"] = {"model.xml": model}
+    return content
+
+
 def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
     """Write trajectory.npz, then best.json (last: its presence means "finished", so a
     kill between the two leaves a run that resume continues); return the result."""
     trace = best_motion(run, best)
     fitness = fitness_block(run, ev, index, trace)
-    content = controller.controller_dict(
-        run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
-        run.sim.control_interval, run.duration, fitness, run.sim.frame_every, run.task.name)
+    content = controller_content(run, best, fitness)
     write_trajectory(run, trace)
     controller.write(run.folder / "best.json", content)
     log = logfile.read(run.folder / "log.jsonl")

@@ -45,10 +45,7 @@ def reproduced(folder: Path) -> str | None:
             return f"{name} of the last generation: {line.get(name)} now, {last.get(name)} then"
     best = population.take(np.array([index]))
     trace = runner.best_motion(run, best)
-    content = controller.controller_dict(
-        run.engine.spec, run.character, best, float(run.character.model.opt.timestep),
-        run.sim.control_interval, run.duration, runner.fitness_block(run, ev, index, trace),
-        run.sim.frame_every, run.task.name)
+    content = runner.controller_content(run, best, runner.fitness_block(run, ev, index, trace))
     now, then = json.loads(json.dumps(content)), controller.read(folder / "best.json")
     # fields a later emot added (then has none of them) are not a difference in the result
     for name in then:
