@@ -218,7 +218,8 @@ def summary(result: runner.RunResult) -> None:
         from emot.quality import describe
 
         q = fit["quality"]
-        which = " (scenario 0, the one trajectory.npz holds)" if scenarios else ""
+        which = (" (scenario 0; the report, best.glb and `emot export --scenario K` show "
+                 "each)") if len(scenarios) > 1 else ""
         print(f"motion quality{which}: {'passes' if q['all_passed'] else 'fails'} "
               f"({describe(q['values'], q['passed'])})")
     for gene in result.best["genes"]:

@@ -17,6 +17,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ex.add_argument("--fps", type=float, help="frames per second (video 30, glb 50, bvh 30)")
     ex.add_argument("--size", help="video size WIDTHxHEIGHT (default 640x480)")
     ex.add_argument("--force", action="store_true", help="replace an existing --out file")
+    ex.add_argument("--scenario", type=int, help="which scenario's motion (mp4, gif, bvh; "
+                    "default 0; a glb holds every scenario as its own animation)")
     ex.set_defaults(handler=export_command)
     rp = sub.add_parser("report", help="write RUN/report.html (opens offline)")
     rp.add_argument("run", type=Path)
@@ -49,6 +51,17 @@ def _options(args: argparse.Namespace) -> dict:
             raise EmotError(f"--size wants WIDTHxHEIGHT, e.g. 640x480, not {args.size!r}") \
                 from None
         options.update(width=width, height=height)
+    if args.scenario is not None:
+        if args.format == "glb":
+            raise EmotError("--scenario applies to mp4, gif and bvh: a glb holds every "
+                            "scenario as its own animation")
+        from emot.export.trajectory import scenario_count
+
+        count = scenario_count(args.run)
+        if not 0 <= args.scenario < count:
+            raise EmotError(f"--scenario must be 0 to {count - 1}: {args.run} holds {count} "
+                            f"scenario{'s' if count > 1 else ''}")
+        options["scenario"] = args.scenario
     return options
 
 

@@ -126,10 +126,10 @@ def build(traj: Trajectory, fps: float = 30.0, root: int | None = None) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write(run: Path, path: Path | None = None, fps: float = 30.0) -> Path:
+def write(run: Path, path: Path | None = None, fps: float = 30.0, scenario: int = 0) -> Path:
     run = Path(run)
     path = Path(path or run / "best.bvh")
     tmp = path.with_name(f".tmp-{path.name}")
-    tmp.write_text(build(Trajectory.load(run), fps))
+    tmp.write_text(build(Trajectory.load(run, scenario), fps))
     tmp.replace(path)
     return path

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from emot.export.geometry import Shape, mesh, shapes, sites
-from emot.export.trajectory import Trajectory
+from emot.export.trajectory import Trajectory, scenario_count
 
 Z_UP_TO_Y_UP = [-np.sqrt(0.5), 0.0, 0.0, np.sqrt(0.5)]  # glTF quaternion: x, y, z, w
 
@@ -84,49 +84,77 @@ class _Builder:
         return len(self.gltf.nodes) - 1
 
 
-def build(traj: Trajectory, fps: float = 50.0):
-    """A pygltflib GLTF2 of the trajectory (call `.save_binary` or `.to_json`)."""
+def build(traj: Trajectory | list[Trajectory], fps: float = 50.0):
+    """A pygltflib GLTF2 of the trajectory (call `.save_binary` or `.to_json`); given one
+    trajectory per scenario, one animation each ("scenario K"), which also moves the sites
+    (e.g. the target) to where that scenario put them."""
+    trajs = traj if isinstance(traj, list) else [traj]
     b = _Builder()
     g = b.g
-    model = traj.model
-    frames = traj.sample(fps)
-    times = (traj.time[frames] - traj.time[frames[0]]).astype(np.float32)
-    time_acc = b.accessor(times, "SCALAR", minmax=True)
+    model = trajs[0].model
     children = {i: [] for i in range(model.nbody)}
-    for shape in shapes(model) + sites(model):
+    for shape in shapes(model):
         children[shape.body].append(b.shape_node(shape))
+    site_nodes = {}
+    for shape in sites(model):
+        site_nodes[shape.name] = b.shape_node(shape)
+        children[shape.body].append(site_nodes[shape.name])
     root_children = list(children[0])
-    channels, samplers = [], []
+    body_nodes = {}
     for body in range(1, model.nbody):
-        pos, quat = traj.xpos[frames, body], traj.xquat[frames, body]
-        node = b.add_node(g.Node(name=model.body(body).name or f"body{body}",
-                                 children=children[body], translation=list(map(float, pos[0])),
-                                 rotation=_xyzw(quat[0])))
-        root_children.append(node)
-        xyzw = quat[:, [1, 2, 3, 0]].astype(np.float32)
-        for path, values, kind in (("translation", pos.astype(np.float32), "VEC3"),
-                                   ("rotation", xyzw, "VEC4")):
-            samplers.append(g.AnimationSampler(input=time_acc, interpolation="LINEAR",
-                                               output=b.accessor(values, kind)))
-            channels.append(g.AnimationChannel(sampler=len(samplers) - 1,
-                                               target=g.AnimationChannelTarget(node=node,
-                                                                               path=path)))
+        pos, quat = trajs[0].xpos[0, body], trajs[0].xquat[0, body]
+        body_nodes[body] = b.add_node(g.Node(name=model.body(body).name or f"body{body}",
+                                             children=children[body],
+                                             translation=list(map(float, pos)),
+                                             rotation=_xyzw(quat)))
+        root_children.append(body_nodes[body])
     root = b.add_node(g.Node(name="world (Z-up)", rotation=Z_UP_TO_Y_UP,
                              children=root_children))
     b.gltf.scenes.append(g.Scene(name=model.names.split(b"\0")[0].decode() or "emot",
                                  nodes=[root]))
-    b.gltf.animations.append(g.Animation(name="best", channels=channels, samplers=samplers))
+    for k, t in enumerate(trajs):
+        name = "best" if len(trajs) == 1 else f"scenario {k}"
+        moved = {} if len(trajs) == 1 else {n: site_nodes[n] for n in site_nodes}
+        b.gltf.animations.append(_animation(b, t, fps, body_nodes, moved, name))
     b.gltf.buffers.append(g.Buffer(byteLength=len(b.blob)))
     b.gltf.set_binary_blob(bytes(b.blob))
     return b.gltf
 
 
+def _animation(b: _Builder, traj: Trajectory, fps: float, body_nodes: dict[int, int],
+               site_nodes: dict[str, int], name: str):
+    """Every body's world pose over time, and each site in `site_nodes` held where this
+    trajectory's model puts it."""
+    g = b.g
+    frames = traj.sample(fps)
+    times = (traj.time[frames] - traj.time[frames[0]]).astype(np.float32)
+    time_acc = b.accessor(times, "SCALAR", minmax=True)
+    channels, samplers = [], []
+
+    def channel(node: int, path: str, values: np.ndarray, kind: str, inputs: int) -> None:
+        samplers.append(g.AnimationSampler(input=inputs, interpolation="LINEAR",
+                                           output=b.accessor(values.astype(np.float32), kind)))
+        channels.append(g.AnimationChannel(sampler=len(samplers) - 1,
+                                           target=g.AnimationChannelTarget(node=node,
+                                                                           path=path)))
+
+    for body, node in body_nodes.items():
+        channel(node, "translation", traj.xpos[frames, body], "VEC3", time_acc)
+        channel(node, "rotation", traj.xquat[frames, body][:, [1, 2, 3, 0]], "VEC4", time_acc)
+    if site_nodes:
+        ends = b.accessor(times[[0, -1]], "SCALAR", minmax=True)
+        where = {sh.name: sh.pos for sh in sites(traj.model)}
+        for site, node in site_nodes.items():
+            channel(node, "translation", np.array([where[site]] * 2), "VEC3", ends)
+    return g.Animation(name=name, channels=channels, samplers=samplers)
+
+
 def write(run: Path, path: Path | None = None, fps: float = 50.0) -> Path:
-    """Write `best.glb` (or `path`) from a run folder."""
+    """Write `best.glb` (or `path`) from a run folder: one animation per scenario."""
     run = Path(run)
-    traj = Trajectory.load(run)
+    trajs = [Trajectory.load(run, k) for k in range(scenario_count(run))]
     path = Path(path or run / "best.glb")
-    gltf = build(traj, fps)
+    gltf = build(trajs, fps)
     tmp = path.with_name(path.name + ".tmp")
     gltf.save_binary(str(tmp))
     tmp.replace(path)

@@ -14,20 +14,28 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.export import controller
+from emot.export.trajectory import trajectory_name
 from emot.sim.plain_loop import plain_loop
 
 MAX_BYTES = 4 * 2**30  # a replay's recorded frames (a 20 s run records about 20 MB)
 
 
-def simulate(run: Path) -> dict[str, np.ndarray]:
+def simulate(run: Path, scenario: int = 0) -> dict[str, np.ndarray]:
     """time, qpos, qvel, xpos, xquat, sensordata `[F, ...]`, one frame every `frame_every`
-    physics steps (as the run's trajectory.npz)."""
+    physics steps (as the run's trajectory files), in one of the scenarios best.json lists
+    (the sites it moves put where it says)."""
     run = Path(run)
     content = controller.read(run / "best.json")
     try:
         model = mujoco.MjModel.from_xml_path(str(run / content["model"]))
     except ValueError as exc:
         raise EmotError(f"{run / content['model']}: {' '.join(str(exc).split())}") from None
+    for name, pos in scenarios(content)[scenario].items():
+        try:
+            model.site_pos[model.site(name).id] = pos
+        except KeyError:
+            raise EmotError(f"{run / 'best.json'}: scenario {scenario} moves site {name!r}, "
+                            "which the model does not have") from None
     ctl = controller.PortableController(content, model)
     steps = round(content["duration"] / content["timestep"])
     frames = steps // int(content.get("frame_every", 1)) + 1
@@ -41,38 +49,70 @@ def simulate(run: Path) -> dict[str, np.ndarray]:
                       int(content.get("frame_every", 1)), int(content["control_interval"]))
 
 
+def scenarios(content: dict) -> list[dict[str, list[float]]]:
+    """The site positions of each scenario the controller was evolved in ([{}]: one, as
+    the model is)."""
+    listed = content["fitness"].get("scenarios") if isinstance(content.get("fitness"),
+                                                               dict) else None
+    if not listed:
+        return [{}]
+    out = []
+    for s in listed:
+        moved = s.get("site_pos", {}) if isinstance(s, dict) else None
+        if not isinstance(moved, dict) or not all(
+                isinstance(p, list) and len(p) == 3 and all(isinstance(v, int | float)
+                                                            for v in p)
+                for p in moved.values()):
+            raise EmotError("best.json: fitness.scenarios must list {site_pos: {site: [x, y, "
+                            "z]}} objects")
+        out.append(moved)
+    return out
+
+
 @dataclass(frozen=True)
 class Outcome:
-    same: bool  # the replay equals trajectory.npz, bit for bit
+    same: bool  # the replay equals the trajectory files, bit for bit
     message: str
 
 
 def replay(run: Path, replace: bool = False) -> Outcome:
-    """Re-simulate the controller file and compare with trajectory.npz. A difference is
-    written beside it (replay.npz), never over it, unless `replace`."""
+    """Re-simulate the controller file in each of its scenarios and compare with the
+    trajectory files (trajectory.npz, trajectory-sK.npz). A difference is written beside
+    (replay.npz, replay-sK.npz), never over it, unless `replace`."""
     run = Path(run)
-    frames = simulate(run)
-    old = run / "trajectory.npz"
-    same, names, worst = False, None, None
+    count = len(scenarios(controller.read(run / "best.json")))
+    results = [_replay_one(run, k, replace) for k in range(count)]
+    if all(same for same, _ in results):
+        files = "trajectory.npz" if count == 1 else f"the {count} scenarios' trajectory files"
+        return Outcome(True, f"{files} reproduced exactly")
+    return Outcome(False, "; ".join(message for same, message in results if not same))
+
+
+def _replay_one(run: Path, scenario: int, replace: bool) -> tuple[bool, str]:
+    frames = simulate(run, scenario)
+    name = trajectory_name(scenario)
+    old = run / name
+    same, names, worst, kept = False, None, None, {}
     if old.exists():
         with np.load(old, allow_pickle=False) as prev:
             same = all(k in prev and prev[k].shape == v.shape and np.array_equal(prev[k], v)
                        for k, v in frames.items())
             names = prev.get("body_names")
+            kept = {k: prev[k] for k in ("site_names", "site_pos") if k in prev}
             if "qpos" in prev and prev["qpos"].shape == frames["qpos"].shape:
                 worst = float(np.max(np.abs(prev["qpos"] - frames["qpos"])))
     if names is None:
         model = mujoco.MjModel.from_xml_path(str(run / "model.xml"))
         names = np.array([model.body(i).name for i in range(model.nbody)])
     if same:
-        return Outcome(True, "trajectory.npz reproduced exactly")
-    target = old if replace or not old.exists() else run / "replay.npz"
+        return True, f"{name} reproduced exactly"
+    target = old if replace or not old.exists() else run / name.replace("trajectory", "replay")
     tmp = target.with_name(target.name + ".tmp")
     with open(tmp, "wb") as fh:
-        np.savez(fh, **frames, body_names=names)
+        np.savez(fh, **frames, body_names=names, **kept)
     tmp.replace(target)
     how = ("" if worst is None else f" (largest qpos difference {worst:.3g})")
     if target == old:
-        return Outcome(False, f"trajectory.npz rewritten from the replay{how}")
-    return Outcome(False, f"the replay differs from trajectory.npz{how}; it is in {target}; "
-                          "--force replaces trajectory.npz and the artifacts with it")
+        return False, f"{name} rewritten from the replay{how}"
+    return False, (f"the replay differs from {name}{how}; it is in {target}; --force replaces "
+                   f"{name} and the artifacts with it")

@@ -19,7 +19,7 @@ import numpy as np
 from emot.errors import EmotError
 from emot.export import controller, logfile
 from emot.export.geometry import shapes, sites
-from emot.export.trajectory import Trajectory
+from emot.export.trajectory import Trajectory, scenario_count
 
 HERE = Path(__file__).resolve().parent
 SIMPLIFY_BUDGET = 80  # sympy operations; bigger formulas are shown as they are
@@ -36,11 +36,37 @@ def _player_data(traj: Trajectory, fps: float) -> dict[str, Any]:
     return {
         "time": np.round(traj.time[frames] - traj.time[frames[0]], 4).tolist(),
         "shapes": [{"body": s.body, "kind": s.kind, "size": s.size, "pos": s.pos,
-                    "quat": s.quat, "rgba": s.rgba} for s in drawn],
+                    "quat": s.quat, "rgba": s.rgba, "name": s.name} for s in drawn],
         "bodies": [{"id": b, "name": model.body(b).name,
                     "pos": np.round(traj.xpos[frames, b], 4).tolist(),
                     "quat": np.round(traj.xquat[frames, b], 5).tolist()} for b in bodies],
     }
+
+
+def player_data(run: Path, best: dict[str, Any], fps: float) -> dict[str, Any]:
+    """The first scenario's motion and shapes, and with several scenarios each one's
+    motion, its site positions and a label (what the scenario moved, its verdict)."""
+    first = _player_data(Trajectory.load(run), fps)
+    count = scenario_count(run)
+    if count == 1:
+        return first
+    described = best["fitness"].get("scenarios") or [{} for _ in range(count)]
+    first["scenarios"] = []
+    for k in range(count):
+        traj = Trajectory.load(run, k)
+        data = _player_data(traj, fps)
+        info = described[k] if k < len(described) else {}
+        first["scenarios"].append({"label": _scenario_label(k, info), "bodies": data["bodies"],
+                                   "time": data["time"],
+                                   "sites": {sh.name: sh.pos for sh in sites(traj.model)}})
+    return first
+
+
+def _scenario_label(k: int, info: dict[str, Any]) -> str:
+    moved = ", ".join(f"{name} at ({', '.join(f'{v:g}' for v in pos[:2])})"
+                      for name, pos in info.get("site_pos", {}).items()) or "as in the model"
+    verdict = {True: " · success", False: " · not a success"}.get(info.get("success"), "")
+    return f"scenario {k}: {moved}{verdict}"
 
 
 def fitness_chart(log: list[dict[str, Any]], width: int = 480, height: int = 260) -> str:
@@ -201,7 +227,6 @@ def render(run: Path, fps: float = 30.0) -> str:
     best = controller.read(run / "best.json")
     log = logfile.read(run / "log.jsonl")
     config = _config(run / "config.toml")
-    traj = Trajectory.load(run)
     fit = best["fitness"]
     success = fit.get("success")
     verdict = ("" if success is None else
@@ -228,7 +253,7 @@ def render(run: Path, fps: float = 30.0) -> str:
         "@METRICS@": metrics,
         "@FORMULAS@": f"<table>{rows}</table>{_definitions(best)}",
         "@PARAMETERS@": _table(_flatten(_as_run(config, best))),
-        "@DATA@": json.dumps(_player_data(traj, fps), separators=(",", ":")).replace(
+        "@DATA@": json.dumps(player_data(run, best, fps), separators=(",", ":")).replace(
             "</", "<\\/"),
         "@THREE@": (HERE / "vendor" / "three.min.js").read_text(),
         "@KATEX_CSS@": (HERE / "vendor" / "katex.inline.css").read_text(),

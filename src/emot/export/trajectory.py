@@ -11,26 +11,44 @@ import numpy as np
 from emot.errors import EmotError
 
 
+def trajectory_name(scenario: int) -> str:
+    """The file of a scenario's motion: trajectory.npz for the first, trajectory-sK.npz."""
+    return "trajectory.npz" if scenario == 0 else f"trajectory-s{scenario}.npz"
+
+
+def scenario_count(run: Path) -> int:
+    """How many scenarios' motions a run folder holds (1 for a task with one)."""
+    n = 1
+    while (Path(run) / trajectory_name(n)).exists():
+        n += 1
+    return n
+
+
 @dataclass(frozen=True)
 class Trajectory:
-    model: mujoco.MjModel
+    model: mujoco.MjModel  # with the sites where this scenario put them
     time: np.ndarray  # [F]
     qpos: np.ndarray  # [F, nq]
     xpos: np.ndarray  # [F, nbody, 3]
     xquat: np.ndarray  # [F, nbody, 4], w x y z
+    scenario: int = 0
 
     @staticmethod
-    def load(run: Path) -> Trajectory:
+    def load(run: Path, scenario: int = 0) -> Trajectory:
         run = Path(run)
-        for name in ("model.xml", "trajectory.npz"):
+        for name in ("model.xml", trajectory_name(scenario)):
             if not (run / name).exists():
-                raise EmotError(f"{run}: no {name}; is this a finished run folder?")
+                raise EmotError(f"{run}: no {name}; is this a finished run folder"
+                                + (" with that many scenarios?" if scenario else "?"))
         try:
             model = mujoco.MjModel.from_xml_path(str(run / "model.xml"))
         except ValueError as exc:
             raise EmotError(f"{run / 'model.xml'}: {' '.join(str(exc).split())}") from None
-        with np.load(run / "trajectory.npz", allow_pickle=False) as data:
-            return Trajectory(model, data["time"], data["qpos"], data["xpos"], data["xquat"])
+        with np.load(run / trajectory_name(scenario), allow_pickle=False) as data:
+            if "site_pos" in data and data["site_pos"].shape == model.site_pos.shape:
+                model.site_pos[:] = data["site_pos"]  # written since #18: as simulated
+            return Trajectory(model, data["time"], data["qpos"], data["xpos"], data["xquat"],
+                              scenario)
 
     @property
     def duration(self) -> float:

@@ -51,12 +51,13 @@ def frames(traj: Trajectory, fps: float, width: int, height: int):
 
 
 def write(run: Path, path: Path | None = None, fps: float = 30.0, width: int = 640,
-          height: int = 480) -> Path:
-    """Write `best.mp4` (or `path`; a .gif suffix writes a GIF) from a run folder."""
+          height: int = 480, scenario: int = 0) -> Path:
+    """Write `best.mp4` (or `path`; a .gif suffix writes a GIF) from a run folder, of the
+    first scenario's motion or of `scenario`'s."""
     import imageio.v3 as iio
 
     run = Path(run)
-    traj = Trajectory.load(run)
+    traj = Trajectory.load(run, scenario)
     path = Path(path or run / "best.mp4")
     tmp = path.with_name(f".tmp-{path.name}")
     images = np.stack(list(frames(traj, fps, width, height)))

@@ -26,6 +26,7 @@ import numpy as np
 from emot import quality
 from emot.errors import EmotError, EmotNote
 from emot.export import controller, logfile
+from emot.export.trajectory import trajectory_name
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, validate
@@ -441,7 +442,7 @@ def fitness_block(run: Run, ev: Evaluation, index: int, trace: Trace) -> dict[st
                "measures": measures,
                "success": success,
                "quality": judge_motion(run, trace)}
-    if len(per) > 1:
+    if len(per) > 1 or per[0]["site_pos"]:  # what replay needs to simulate each one
         fitness["scenarios"] = per
     return fitness
 
@@ -471,13 +472,22 @@ def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
 
 
 def write_trajectory(run: Run, trace: Trace) -> None:
-    """trajectory.npz: the first scenario of the best's motion."""
+    """trajectory.npz: the first scenario of the best's motion; trajectory-sK.npz: scenario
+    K (K >= 1) of a task with several. Each holds the site positions it was simulated with
+    (a scenario moves sites, e.g. the target)."""
     m = run.character.model
-    tmp = run.folder / "trajectory.npz.tmp"
-    with open(tmp, "wb") as fh:
-        np.savez(fh, time=trace.time, **{k: v[0] for k, v in trace.data.items()},
-                 body_names=np.array([m.body(i).name for i in range(m.nbody)]))
-    tmp.replace(run.folder / "trajectory.npz")
+    names = np.array([m.body(i).name for i in range(m.nbody)])
+    site_names = np.array([m.site(i).name for i in range(m.nsite)])
+    for k, scenario in enumerate(run.task.scenarios):
+        site_pos = np.array(m.site_pos, np.float64)
+        for name, pos in scenario.site_pos.items():
+            site_pos[m.site(name).id] = pos
+        path = run.folder / trajectory_name(k)
+        tmp = path.with_name(path.name + ".tmp")
+        with open(tmp, "wb") as fh:
+            np.savez(fh, time=trace.time, **{f: v[k] for f, v in trace.data.items()},
+                     body_names=names, site_names=site_names, site_pos=site_pos)
+        tmp.replace(path)
 
 
 def load_run(folder: Path) -> RunResult:
