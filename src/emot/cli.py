@@ -7,7 +7,7 @@ import os
 import sys
 import warnings
 
-from emot.commands import evolve_commands, export_commands, gep_commands
+from emot.commands import evaluate_commands, evolve_commands, export_commands, gep_commands
 from emot.errors import EmotError, EmotNote
 
 
@@ -18,6 +18,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     evolve_commands.add_parsers(sub)
     export_commands.add_parsers(sub)
+    evaluate_commands.add_parsers(sub)
     gep_commands.add_parsers(sub)
     return parser
 

@@ -38,6 +38,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--head", type=int)
     ev.add_argument("--seed", type=int)
     ev.add_argument("--duration", type=float, help="simulated seconds per individual")
+    ev.add_argument("--targets", type=int, help="evolve for N targets drawn (from the seed) "
+                    "on a ring around the character's start: one controller for any goal")
+    ev.add_argument("--target-site", help="the site --targets moves (default: target)")
+    ev.add_argument("--target-radius", help="the ring, INNER,OUTER metres (default 1,2)")
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
@@ -70,7 +74,20 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
     return api.run_config(args.config, args.character, args.task, seed=args.seed,
                           generations=args.generations, head=args.head,
                           duration=args.duration, threads=args.threads,
-                          cache=False if args.no_cache else None, population=args.population)
+                          cache=False if args.no_cache else None, population=args.population,
+                          targets=args.targets, target_site=args.target_site,
+                          target_radius=_pair(args.target_radius))
+
+
+def _pair(text: str | None) -> tuple[float, float] | None:
+    if text is None:
+        return None
+    try:
+        lo, hi = (float(v) for v in text.split(","))
+    except ValueError:
+        raise EmotError(f"--target-radius wants INNER,OUTER metres, e.g. 1,2, not {text!r}") \
+            from None
+    return lo, hi
 
 
 def evolve(args: argparse.Namespace) -> int:
@@ -101,7 +118,7 @@ def evolve(args: argparse.Namespace) -> int:
 def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     """--resume continues the run as configured: a setting beside it would be ignored."""
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
-             "task", "no_cache", "force")
+             "task", "no_cache", "force", "targets", "target_site", "target_radius")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "

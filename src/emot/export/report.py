@@ -250,6 +250,7 @@ def render(run: Path, fps: float = 30.0) -> str:
                                   f"{len(log)} generations"),
         "@QUALITY@": quality_badges(fit),
         "@CHART@": fitness_chart(log),
+        "@EVALUATION@": evaluation_view(run),
         "@METRICS@": metrics,
         "@FORMULAS@": f"<table>{rows}</table>{_definitions(best)}",
         "@PARAMETERS@": _table(_flatten(_as_run(config, best))),
@@ -262,6 +263,33 @@ def render(run: Path, fps: float = 30.0) -> str:
     for key, value in replacements.items():
         page = page.replace(key, value)
     return page
+
+
+def evaluation_view(run: Path) -> str:
+    """`emot evaluate`'s result, if the run has one: successes and the top view."""
+    path = run / "evaluation.json"
+    if not path.exists():
+        return ""
+    from emot.export.topview import top_view
+
+    try:  # numbers only: the view is drawn again from them, no file is embedded
+        ev = json.loads(path.read_text())
+        ok, judged, held = int(ev["successes"]), int(ev["judged"]), int(ev["held_out"])
+        results = [{"target": [float(v) for v in r["target"][:3]],
+                    "success": None if r["success"] is None else bool(r["success"])}
+                   for r in ev["targets"]]
+        trained = np.array(ev["training_targets"], np.float64).reshape(-1, 3)
+        start = np.array(ev["start"], np.float64).reshape(3)
+        points = np.array([r["target"] for r in results], np.float64)
+        if not (np.isfinite(trained).all() and np.isfinite(start).all()
+                and np.isfinite(points).all()) or not results:
+            raise ValueError
+        svg = top_view(results, trained, start)
+    except (OSError, ValueError, KeyError, TypeError, IndexError):
+        raise EmotError(f"{path}: not an evaluation file (emot evaluate writes it)") from None
+    return (f"<h2>Other targets (emot evaluate)</h2><p>{ok} of {judged} targets reached "
+            f"with success ({held} of them the held-out set, never trained on). Green: "
+            "success, red: not, blue squares: trained on, black: the start.</p>" + svg)
 
 
 def _definitions(best: dict[str, Any]) -> str:

@@ -23,6 +23,10 @@ from emot.errors import EmotError
 from emot.gep.algorithm import GepConfig
 
 EMOT_FUNCTIONS = ("add", "sub", "mul", "div", "ifneg")
+MAX_TARGETS = 1000  # each target is one more simulation per individual
+# settings added after runs were cached: a run's identity (emot.run.sweep.key) counts them
+# only when set, so results cached before they existed are still found
+ADDED_LATER = ("targets", "target_site", "target_radius")
 
 
 @dataclass(frozen=True)
@@ -45,6 +49,11 @@ class RunConfig:
     stop_fitness: float = 0.0  # stop when the best standardized fitness is at or below it
     threads: int = 0  # physics threads; 0 means all cores
     cache: bool = True  # reuse the simulation of an already simulated phenotype
+    # #15: evolve for this many targets drawn on a ring around the character's start (the
+    # site `target_site` moved; 0: the task's own scenarios), the mean score over them
+    targets: int = 0
+    target_site: str = "target"
+    target_radius: tuple[float, float] = (1.0, 2.0)
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
@@ -58,11 +67,18 @@ class RunConfig:
             raise EmotError(f"constant_range must be [low, high], two finite numbers, not "
                             f"{str(lohi)[:40]}")
         object.__setattr__(self, "constant_range", tuple(float(v) for v in lohi))
+        ring = self.target_radius
+        if (not isinstance(ring, list | tuple) or len(ring) != 2 or not all(
+                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+                for v in ring) or not 0 <= ring[0] <= ring[1]):
+            raise EmotError(f"target_radius must be [inner, outer] metres, 0 <= inner <= "
+                            f"outer, not {str(ring)[:40]}")
+        object.__setattr__(self, "target_radius", tuple(float(v) for v in ring))
         check(self)
 
 
 def check(c: RunConfig) -> None:
-    for name in ("task", "character"):
+    for name in ("task", "character", "target_site"):
         if not isinstance(getattr(c, name), str):
             raise EmotError(f"{name} must be a string, not {str(getattr(c, name))[:40]!r}")
     if not c.functions or not all(isinstance(f, str) for f in c.functions):
@@ -71,7 +87,7 @@ def check(c: RunConfig) -> None:
     if not isinstance(c.cache, bool):
         raise EmotError(f"cache must be true or false, not {c.cache!r}")
     for name in ("seed", "generations", "head", "constants", "frame_every", "control_interval",
-                 "threads"):
+                 "threads", "targets"):
         value = getattr(c, name)
         if not isinstance(value, int) or isinstance(value, bool):
             raise EmotError(f"{name} must be a whole number, not {value!r}")
@@ -90,6 +106,9 @@ def check(c: RunConfig) -> None:
         raise EmotError("frame_every and control_interval must be >= 0 (0: the task's)")
     if c.threads < 0:
         raise EmotError(f"threads must be >= 0 (0: all cores), not {c.threads}")
+    if not 0 <= c.targets <= MAX_TARGETS:
+        raise EmotError(f"targets must be 0 (the task's scenarios) to {MAX_TARGETS}, not "
+                        f"{c.targets}")
     if c.constants < 0:
         raise EmotError(f"constants must be >= 0, not {c.constants}")
     if not 0.0 <= c.function_probability <= 1.0:

@@ -11,6 +11,7 @@ the population still to be evaluated, so resuming continues exactly where the ru
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import shutil
 import time
@@ -30,7 +31,7 @@ from emot.export.trajectory import trajectory_name
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, validate
-from emot.run import checkpoint, trust
+from emot.run import checkpoint, targets, trust
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
 from emot.run.phenotypes import Evaluation, Evaluator
@@ -102,6 +103,10 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
         xml = load(config.character or task.character, task.senses).xml
     # exactly what is simulated, and what the run folder's model.xml holds
     character = from_xml(xml, str(folder / "model.xml"), task.senses)
+    if config.targets:  # #15: many goals, drawn from the seed (emot.run.targets)
+        points = targets.training(character.model, config.seed, config.targets,
+                                  config.target_site, config.target_radius)
+        task = dataclasses.replace(task, scenarios=targets.scenarios(points, config.target_site))
     if new_run:
         _note_integrator(character.model)
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,

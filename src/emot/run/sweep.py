@@ -21,6 +21,8 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
+import tomli_w
+
 import emot.tasks as tasks_package
 from emot.errors import EmotError
 from emot.run import config as cfg
@@ -35,9 +37,13 @@ Done = Callable[[int, dict[str, Any]], None]
 def key(config: cfg.RunConfig) -> str:
     """Identity of a run's result: its config but how it is computed (threads, cache), the
     character's model text and the task's code, so editing either runs it again."""
-    same = cfg.replace(config, threads=0, cache=True)
+    same = cfg.to_dict(cfg.replace(config, threads=0, cache=True))
+    default = cfg.to_dict(cfg.RunConfig())
+    for name in cfg.ADDED_LATER:
+        if same[name] == default[name]:
+            del same[name]
     task = load_task(config.task)
-    h = hashlib.sha256(cfg.dumps(same).encode())
+    h = hashlib.sha256(tomli_w.dumps(same).encode())
     h.update(load(config.character or task.character, task.senses).xml.encode())
     for source in _task_sources(config.task):
         h.update(source.read_bytes())

@@ -1,0 +1,71 @@
+"""`emot evaluate`: a finished run's best controller on targets it was not evolved for."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from emot.errors import EmotError
+
+
+def add_parsers(sub: argparse._SubParsersAction) -> None:
+    ev = sub.add_parser("evaluate", help="re-simulate a run's best on the held-out targets "
+                        "and/or your own: does the controller generalize?")
+    ev.add_argument("run", type=Path)
+    ev.add_argument("--target", action="append", default=[], metavar="X,Y",
+                    help="a target of your own (repeatable); metres, at the site's height")
+    ev.add_argument("--no-held-out", action="store_true",
+                    help="only the --target ones, not the 20 held-out targets")
+    ev.add_argument("--out", type=Path, help="evaluation JSON (default: RUN/evaluation.json; "
+                    "a top view .svg is written beside it)")
+    ev.add_argument("--force", action="store_true", help="replace an existing --out file")
+    ev.add_argument("--trust", action="store_true", help="run the task file the run names "
+                    "even if you have not run it as it is now")
+    ev.set_defaults(handler=evaluate)
+
+
+def _points(texts: list[str], z: float):
+    import numpy as np
+
+    out = []
+    for text in texts:
+        try:
+            x, y = (float(v) for v in text.split(","))
+        except ValueError:
+            raise EmotError(f"--target wants X,Y in metres, e.g. 1.2,-0.8, not {text!r}") \
+                from None
+        if not (np.isfinite(x) and np.isfinite(y)):
+            raise EmotError(f"--target {text!r}: both coordinates must be finite")
+        out.append((x, y, z))
+    return np.array(out, np.float64).reshape(-1, 3)
+
+
+def evaluate(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from emot.run import generalize, targets
+
+    if args.out is not None and args.out.exists() and not args.force:
+        raise EmotError(f"{args.out} exists; give --force to replace it, or another --out")
+    if args.no_held_out and not args.target:
+        raise EmotError("nothing to evaluate: --no-held-out needs at least one --target")
+    run, best = generalize.load(args.run, args.trust)
+    site = run.config.target_site
+    start, z = targets.centre(run.character.model, site)
+    held = (np.empty((0, 3)) if args.no_held_out else
+            targets.held_out(run.character.model, site, run.config.target_radius))
+    points = np.concatenate([held, _points(args.target, z)])
+    results = generalize.evaluate(run, best, points)
+    for i, r in enumerate(results):
+        kind = "held-out" if i < len(held) else "yours"
+        verdict = {True: "success", False: "no", None: "no success test"}[r["success"]]
+        dist = (f", distance {100 * r['measures']['distance']:.1f} %"
+                if "distance" in r["measures"] else "")
+        print(f"{kind} target ({r['target'][0]:.2f}, {r['target'][1]:.2f}): {verdict}{dist}")
+    judged = [r for r in results if r["success"] is not None]
+    if judged:
+        print(f"successes: {sum(r['success'] for r in judged)}/{len(judged)}")
+    paths = generalize.write(args.run, results, generalize.training_points(run),
+                             np.array([*start, z]), len(held), args.out)
+    print("wrote " + ", ".join(str(p) for p in paths))
+    return 0

@@ -1,0 +1,108 @@
+"""#15: training and held-out targets, and `emot evaluate` on a finished run."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy as np
+import pytest
+
+from emot.errors import EmotError
+from emot.gep.algorithm import GepConfig
+from emot.run import config as cfg
+from emot.run import generalize, runner, targets
+from emot.sim.model import load
+
+
+@pytest.fixture(scope="module")
+def model():
+    return load("jumper").model
+
+
+def test_held_out_targets_are_never_trained_on(model):
+    held = targets.held_out(model)
+    assert held.shape == (20, 3)
+    for seed in range(1, 11):
+        for n in (1, 4, 16):
+            train = targets.training(model, seed, n)
+            gaps = np.linalg.norm(train[:, None, :2] - held[None, :, :2], axis=2)
+            assert train.shape == (n, 3) and gaps.min() > targets.CLEARANCE
+
+
+def test_same_seed_same_targets_on_the_ring(model):
+    a, b = targets.training(model, 7, 8), targets.training(model, 7, 8)
+    assert np.array_equal(a, b)
+    assert not np.array_equal(a, targets.training(model, 8, 8))
+    assert np.array_equal(targets.held_out(model), targets.held_out(model))
+    centre, z = targets.centre(model)
+    for p in (a, targets.held_out(model)):
+        r = np.linalg.norm(p[:, :2] - centre, axis=1)
+        assert (r >= 1.0).all() and (r <= 2.0).all() and np.allclose(p[:, 2], z)
+    angles = np.arctan2(a[:, 1] - centre[1], a[:, 0] - centre[0])
+    assert (angles < -np.pi / 2).any() or (angles > np.pi / 2).any()  # behind the lamp too
+    with pytest.raises(EmotError, match="no site 'nope'"):
+        targets.training(model, 1, 2, site="nope")
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("generalize") / "run"
+    config = cfg.RunConfig(generations=2, head=5, seed=2, duration=0.6, targets=3,
+                           gep=GepConfig(population_size=8))
+    runner.evolve(config, folder)
+    return folder
+
+
+def test_a_run_trains_on_its_seeds_targets(run, model):
+    best = json.loads((run / "best.json").read_text())
+    trained = [s["site_pos"]["target"] for s in best["fitness"]["scenarios"]]
+    assert np.allclose(trained, targets.training(model, 2, 3))
+    assert cfg.load(run / "config.toml").targets == 3
+
+
+def test_evaluate_on_a_training_target_reproduces_the_recorded_motion(run):
+    loaded, best = generalize.load(run)
+    train = generalize.training_points(loaded)
+    motion = generalize.motions(loaded, best, train[2:3])
+    with np.load(run / "trajectory-s2.npz") as recorded:
+        for field in runner.TRAJECTORY_FIELDS:
+            assert np.array_equal(motion[field][0], recorded[field]), field
+    result = generalize.evaluate(loaded, best, train)
+    listed = json.loads((run / "best.json").read_text())["fitness"]["scenarios"]
+    assert [r["measures"] for r in result] == [s["measures"] for s in listed]
+
+
+def emot(*args):
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", *map(str, args)],
+                          capture_output=True, text=True)
+    return proc.returncode, proc.stdout, proc.stderr
+
+
+def test_evaluate_command_writes_the_result_and_a_top_view(run, tmp_path):
+    out = tmp_path / "ev.json"
+    code, stdout, err = emot("evaluate", run, "--target", "1.2,-0.8", "--out", out)
+    assert code == 0, err
+    lines = stdout.splitlines()
+    assert sum(line.startswith("held-out target") for line in lines) == 20
+    assert any(line.startswith("yours target (1.20, -0.80)") for line in lines)
+    result = json.loads(out.read_text())
+    assert result["format"] == "emot-evaluation/1" and len(result["targets"]) == 21
+    assert result["judged"] == 21 and result["held_out"] == 20
+    root = ET.fromstring(out.with_suffix(".svg").read_text())  # well-formed SVG
+    assert len(root.findall("{http://www.w3.org/2000/svg}circle")) == 22  # + the start
+    code, _, err = emot("evaluate", run, "--target", "1.2,-0.8", "--out", out)
+    assert code == 2 and "exists; give --force" in err
+    code, _, err = emot("evaluate", run, "--target", "east", "--no-held-out")
+    assert code == 2 and "--target wants X,Y" in err
+
+
+def test_the_report_shows_an_evaluation(run):
+    from emot.export import report
+
+    code, _, err = emot("evaluate", run, "--no-held-out", "--target", "1.6,0")
+    assert code == 0, err
+    page = report.render(run)
+    assert "Other targets (emot evaluate)" in page and "of 1 targets reached" in page
