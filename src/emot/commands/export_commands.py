@@ -25,6 +25,13 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     rp.add_argument("--out", type=Path)
     rp.add_argument("--force", action="store_true", help="replace an existing --out file")
     rp.set_defaults(handler=report_command)
+    pl = sub.add_parser("play", help="play.html: the controller live in the browser (MuJoCo "
+                        "WebAssembly): drag the target, push, change constants")
+    pl.add_argument("run", type=Path)
+    pl.add_argument("--out", type=Path, help="output file (default: RUN/play.html)")
+    pl.add_argument("--force", action="store_true", help="replace an existing --out file")
+    pl.add_argument("--open", action="store_true", help="open it in the web browser")
+    pl.set_defaults(handler=play_command)
     rl = sub.add_parser("replay", help="re-simulate RUN from model.xml and best.json alone "
                         "and check it against trajectory.npz")
     rl.add_argument("run", type=Path)
@@ -73,6 +80,19 @@ def _refuse_existing(path: Path | None, force: bool) -> None:
 def export_command(args: argparse.Namespace) -> int:
     _refuse_existing(args.out, args.force)
     print(export(args.run, args.format, args.out, **_options(args)))
+    return 0
+
+
+def play_command(args: argparse.Namespace) -> int:
+    from emot.export import play
+
+    _refuse_existing(args.out, args.force)
+    path = play.write(args.run, args.out)
+    print(path)
+    if args.open:
+        import webbrowser
+
+        webbrowser.open(path.resolve().as_uri())
     return 0
 
 

@@ -1,0 +1,134 @@
+"""#16: play.html runs the evolved controller live in Chromium on MuJoCo's WebAssembly
+build, from file://, with no request: it reaches the training target as the Python run
+did, dragging the target changes what the controller reads, a constant changes the motion.
+
+The fixture is the best of experiments/quality's Jumper seed 8 (Table 2, animator-grade)."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from emot.export import play
+from emot.export.replay import simulate
+
+ROOT = Path(__file__).resolve().parents[1]
+RUN = ROOT / "tests" / "data" / "jumper-seed8"
+ARTIFACTS = ROOT / "test-artifacts"
+
+
+@pytest.fixture(scope="module")
+def page(tmp_path_factory):
+    from playwright.sync_api import sync_playwright
+
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.fail("chromium is not installed: run `bash scripts/test.sh` (it installs it)")
+    folder = tmp_path_factory.mktemp("play") / "run"
+    shutil.copytree(RUN, folder)
+    path = play.write(folder)
+    errors, requests = [], []
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=[
+            "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+            "--use-angle=swiftshader", "--enable-unsafe-swiftshader"])
+        pg = browser.new_page(viewport={"width": 1100, "height": 900})
+        pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        pg.on("pageerror", lambda e: errors.append(str(e)))
+        pg.on("request", lambda r: requests.append(r.url))
+        pg.goto(path.as_uri())
+        pg.wait_for_function("window.emotPlay !== undefined", timeout=120_000)
+        pg.evaluate("window.emotPlay.pause()")
+        yield pg, errors, requests, path
+        browser.close()
+
+
+def test_loads_offline_and_names_the_mujoco_it_runs(page):
+    pg, errors, requests, path = page
+    version = (ROOT / "src" / "emot" / "export" / "vendor" / "mujoco-wasm.version").read_text()
+    assert pg.evaluate("window.emotPlay.version") == version.strip()
+    assert version.strip() in pg.locator("body").inner_text()
+    assert requests == [path.as_uri()] and errors == []
+
+
+def test_live_motion_reaches_the_training_target_as_the_python_run(page):
+    pg, errors, _, _ = page
+    pg.evaluate("window.emotPlay.reset()")
+    live = []
+    for _ in range(200):  # 20 s in steps of 0.1 s
+        pg.evaluate("window.emotPlay.advance(0.1)")
+        live.append(pg.evaluate("window.emotPlay.root()"))
+    live = np.array(live)
+    frames = simulate(RUN)
+    at = np.searchsorted(frames["time"], np.arange(1, 201) * 0.1 - 1e-9)  # the same instants
+    assert np.allclose(frames["time"][at], np.arange(1, 201) * 0.1)
+    python = frames["xpos"][at, 1]
+    target = np.array(pg.evaluate("window.emotPlay.site()"))
+    start = np.hypot(*frames["xpos"][0, 1, :2] - target[:2])
+    assert np.hypot(*(live[-1, :2] - target[:2])) < 0.10 * start
+    gap = np.max(np.linalg.norm(live - python, axis=1))
+    assert gap < 0.01, gap  # measured: about 1e-5 m over 20 s (MuJoCo 3.14 wasm vs 4.0.1)
+    ARTIFACTS.mkdir(exist_ok=True)
+    pg.evaluate("window.emotPlay.advance(0)")
+    pg.wait_for_timeout(100)
+    pg.locator("#view").screenshot(path=str(ARTIFACTS / "play-end.png"))
+    assert errors == []
+
+
+def test_dragging_the_target_changes_what_the_controller_reads(page):
+    pg, errors, _, _ = page
+    pg.evaluate("window.emotPlay.reset()")
+    before = pg.evaluate("window.emotPlay.terminals()")
+    box = pg.locator("#view canvas").bounding_box()
+    pg.mouse.move(box["x"] + 0.3 * box["width"], box["y"] + 0.7 * box["height"])
+    pg.mouse.down()
+    pg.mouse.move(box["x"] + 0.2 * box["width"], box["y"] + 0.8 * box["height"], steps=5)
+    pg.mouse.up()
+    after = pg.evaluate("window.emotPlay.terminals()")
+    site = pg.evaluate("window.emotPlay.site()")
+    assert not np.allclose(site[:2], [1.6, 0.0])
+    assert before["target[0]"] != after["target[0]"] or before["target[1]"] != after["target[1]"]
+    pg.wait_for_timeout(100)
+    pg.locator("#view").screenshot(path=str(ARTIFACTS / "play-dragged.png"))
+    pg.evaluate("window.emotPlay.setTarget(1.6, 0)")
+    assert errors == []
+
+
+def test_editing_a_constant_changes_the_motion(page):
+    pg, errors, _, _ = page
+
+    def end_after(seconds):
+        pg.evaluate("window.emotPlay.reset()")
+        pg.evaluate(f"window.emotPlay.advance({seconds})")
+        return np.array(pg.evaluate("window.emotPlay.root()"))
+
+    same = end_after(5.0)
+    gene, constants = next((g, c) for g in range(4)
+                           if (c := pg.evaluate(f"window.emotPlay.constants({g})")))
+    slot, value = constants[0]
+    pg.evaluate(f"window.emotPlay.setConstant({gene}, {slot}, {value + 2.0})")
+    changed = end_after(5.0)
+    pg.evaluate(f"window.emotPlay.setConstant({gene}, {slot}, {value})")
+    assert np.allclose(end_after(5.0), same)  # put back: the same motion again
+    assert not np.allclose(changed, same)
+    assert errors == []
+
+
+def test_play_command_writes_and_never_overwrites_without_force(tmp_path):
+    folder = tmp_path / "run"
+    shutil.copytree(RUN, folder)
+    out = tmp_path / "p.html"
+    out.write_text("mine")
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", "play", str(folder), "--out",
+                           str(out)], capture_output=True, text=True)
+    assert proc.returncode == 2 and "exists; give --force" in proc.stderr
+    assert out.read_text() == "mine"
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", "play", str(folder)],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert (folder / "play.html").stat().st_size > 3_000_000  # the wasm is inside
