@@ -132,3 +132,17 @@ def test_play_command_writes_and_never_overwrites_without_force(tmp_path):
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert (folder / "play.html").stat().st_size > 3_000_000  # the wasm is inside
+
+
+def test_a_push_moves_the_character(page):
+    pg, errors, _, _ = page
+
+    def after(push: bool):
+        pg.evaluate("window.emotPlay.reset()")
+        if push:
+            pg.click("#push")
+        pg.evaluate("window.emotPlay.advance(0.5)")
+        return np.array(pg.evaluate("window.emotPlay.root()"))
+
+    assert np.linalg.norm(after(True) - after(False)) > 1e-3
+    assert errors == []
