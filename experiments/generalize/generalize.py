@@ -1,0 +1,88 @@
+"""Does one Jumper controller work for targets it was not evolved for? (#15)
+
+For each training-set size (targets drawn from the run's seed on the 1-2 m ring) and seed,
+evolve with the paper's parameters (Table 2) and judge the best on the 20 held-out targets
+(emot.run.targets: a fixed set no run trains on) with the packaged Jumper's success
+(animator-grade). `--sizes 0` is the single fixed target of the packaged task (the baseline).
+
+    .venv/bin/python experiments/generalize/generalize.py [--sizes 0,1,4,8,16] [--seeds 1-10]
+        [--population N] [--workers 2] [--report]
+
+Runs are cached by emot.run.sweep (results/KEY.json committed, runs/KEY/ ignored); the
+held-out verdicts are cached beside them (heldout/KEY.json).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+from pathlib import Path
+
+import numpy as np
+
+from emot.run import config as cfg
+from emot.run import generalize, targets
+from emot.run.sweep import cached, key, run_sweep
+
+HERE = Path(__file__).resolve().parent
+
+
+def seeds(text: str) -> list[int]:
+    lo, _, hi = text.partition("-")
+    return list(range(int(lo), int(hi or lo) + 1))
+
+
+def held_out(root: Path, config: cfg.RunConfig) -> dict | None:
+    """The best's verdict on the 20 held-out targets (cached in heldout/KEY.json)."""
+    path = root / "heldout" / f"{key(config)}.json"
+    if path.exists():
+        return json.loads(path.read_text())
+    folder = root / "runs" / key(config)
+    if not (folder / "best.json").exists():
+        return None
+    run, best = generalize.load(folder)
+    points = targets.held_out(run.character.model, run.config.target_site,
+                              run.config.target_radius)
+    results = generalize.evaluate(run, best, points)
+    out = {"key": key(config), "seed": config.seed, "targets": config.targets,
+           "successes": int(sum(bool(r["success"]) for r in results)), "of": len(results),
+           "distance_median": float(np.median([r["measures"]["distance"] for r in results]))}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(out, indent=1) + "\n")
+    return out
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--sizes", default="0,1,4,8,16")
+    p.add_argument("--seeds", default="1-10")
+    p.add_argument("--population", type=int, default=None)
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--root", type=Path, default=HERE)
+    p.add_argument("--report", action="store_true", help="only report what is cached")
+    a = p.parse_args()
+    root = a.root.resolve()
+    print("| training targets | seed | trained-on success | held-out successes (of 20) | "
+          "median held-out distance | CPU |\n|---|---|---|---|---|---|")
+    for size in (int(s) for s in a.sizes.split(",")):
+        configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size,
+                               gep_population_size=a.population) for s in seeds(a.seeds)]
+        summaries = ([cached(root, c) for c in configs] if a.report
+                     else run_sweep(configs, root, workers=a.workers))
+        counts = []
+        for c, s in zip(configs, summaries, strict=True):
+            h = held_out(root, c) if s else None
+            if not s or not h:
+                continue
+            counts.append(h["successes"])
+            print(f"| {size or '1 (the fixed target)'} | {c.seed} | {s['final']['success']} | "
+                  f"{h['successes']} | {100 * h['distance_median']:.0f} % | "
+                  f"{s.get('cpu_s', 0) / 60:.1f} min |", flush=True)
+        if counts:
+            print(f"| {size} | all | | mean {statistics.mean(counts):.1f}, "
+                  f"runs with >= 16: {sum(c >= 16 for c in counts)}/{len(counts)} | | |")
+
+
+if __name__ == "__main__":
+    main()
