@@ -99,8 +99,12 @@ def _each(op, arg, value, size, inputs, out):
 
 @numba.njit(cache=True)
 def _cases(op, arg, value, size, cases, out):
+    """Every gene on every case, node by node over all the cases at once: one dispatch per
+    node, and each primitive's loop over the cases on its own (`_rows`), which the compiler
+    vectorizes. The same scalar functions as `eval_one`, so the same bits."""
     n_pop, n_genes, length = op.shape
     n_cases = cases.shape[0]
+    columns = np.ascontiguousarray(cases.T)  # a terminal's values side by side
     buf = np.empty((length + 3, n_cases))
     for p in range(n_pop):
         for g in range(n_genes):
@@ -109,17 +113,37 @@ def _cases(op, arg, value, size, cases, out):
             for i in range(size[p, g] - 1, -1, -1):
                 k = o[i]
                 if k == VARIABLE:
-                    for j in range(n_cases):
-                        buf[i, j] = cases[j, a[i]]
+                    buf[i, :] = columns[a[i]]
                 elif k == CONSTANT:
-                    for j in range(n_cases):
-                        buf[i, j] = value[p, g, i]
+                    buf[i, :] = value[p, g, i]
                 else:
                     c = a[i]
-                    for j in range(n_cases):
-                        buf[i, j] = apply(k, buf[c, j], buf[c + 1, j], buf[c + 2, j])
-            for j in range(n_cases):
-                out[p, g, j] = buf[0, j]
+                    _rows(k, buf[i], buf[c], buf[c + 1], buf[c + 2])
+            out[p, g, :] = buf[0]
+
+
+@numba.njit(cache=True, inline="always")
+def _rows(k, out, x, y, z):
+    """out[j] = primitive k of (x[j], y[j], z[j]) for every case j, one loop per primitive."""
+    n = out.shape[0]
+    if k == 0:
+        for j in range(n):
+            out[j] = _ADD(x[j], y[j])
+    elif k == 1:
+        for j in range(n):
+            out[j] = _SUB(x[j], y[j])
+    elif k == 2:
+        for j in range(n):
+            out[j] = _MUL(x[j], y[j])
+    elif k == 3:
+        for j in range(n):
+            out[j] = _DIV(x[j], y[j])
+    elif k == 5:
+        for j in range(n):
+            out[j] = _IFNEG(x[j], y[j], z[j])
+    else:
+        for j in range(n):
+            out[j] = apply(k, x[j], y[j], z[j])
 
 
 def evaluate_each(programs: Programs, inputs: np.ndarray, out: np.ndarray | None = None
