@@ -228,3 +228,33 @@ def test_resume_runs_only_task_files_this_user_ran(tmp_path):
     mine.write_text(text.replace("duration=0.3", "duration=0.3, description='fixed'"))
     code, _, err = emot("resume", folder, "--quiet", "--no-video", "--no-glb", "--no-report")
     assert code == 0, err
+
+
+def _small_files(limit: int):
+    """In the child: files may not grow past `limit` bytes (as a full disk refuses writes);
+    SIGXFSZ ignored, so a write fails with an OSError instead of killing the process."""
+    import resource
+    import signal
+
+    def apply():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    return apply
+
+
+def test_a_full_disk_is_one_line_leaves_no_half_file_and_resume_completes(tmp_path):
+    folder, clean = tmp_path / "full", tmp_path / "clean"
+    args = ["evolve", "jumper", "--population", "6", "--generations", "2", "--duration", "1",
+            "--quiet", "--no-video", "--no-glb", "--no-report"]  # trajectory.npz: ~70 kB
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", *args, "--out", str(folder)],
+                          capture_output=True, text=True, preexec_fn=_small_files(50_000))
+    err = one_line(proc.returncode, proc.stderr)
+    assert "File too large" in err and str(folder) in err and "emot resume" in err
+    assert not list(folder.glob(".tmp-*")) and not list(folder.glob("*.tmp"))
+    assert not (folder / "best.json").exists()  # trajectory.npz failed: not finished
+    code, _, err = emot("resume", folder, "--no-video", "--no-glb", "--no-report", "--quiet")
+    assert code == 0, err
+    code, _, err = emot(*args, "--out", clean)
+    assert code == 0, err
+    assert (folder / "best.json").read_text() == (clean / "best.json").read_text()

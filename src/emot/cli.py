@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import errno
 import os
 import sys
 import warnings
@@ -48,12 +49,17 @@ def _protect_chromosome(argv: list[str]) -> list[str]:
     return argv
 
 
+FULL = (errno.ENOSPC, errno.EFBIG, errno.EDQUOT)  # out of space or over a size limit
 MESSAGE_LIMIT = 280  # characters: a message names the place, it does not repeat the input
 
 
 def _one_line(exc: BaseException) -> str:
     if isinstance(exc, OSError) and exc.filename is not None and exc.strerror:
         text = f"{exc.filename}: {exc.strerror}"
+        if exc.errno in FULL:
+            text += (" (is the disk full? free some space and run the command again: "
+                     "`emot resume RUN` continues a run from its last checkpoint and "
+                     "writes what it lacks)")
     else:
         text = " ".join(str(exc).split())
     return text if len(text) <= MESSAGE_LIMIT else text[:MESSAGE_LIMIT - 1] + "…"

@@ -15,6 +15,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from emot.export.files import replacing
 from emot.export.trajectory import Trajectory
 
 # Z-up (MuJoCo) to Y-up: (x, y, z) -> (x, z, -y)
@@ -129,7 +130,7 @@ def build(traj: Trajectory, fps: float = 30.0, root: int | None = None) -> str:
 def write(run: Path, path: Path | None = None, fps: float = 30.0, scenario: int = 0) -> Path:
     run = Path(run)
     path = Path(path or run / "best.bvh")
-    tmp = path.with_name(f".tmp-{path.name}")
-    tmp.write_text(build(Trajectory.load(run, scenario), fps))
-    tmp.replace(path)
+    text = build(Trajectory.load(run, scenario), fps)
+    with replacing(path) as tmp:
+        tmp.write_text(text)
     return path

@@ -21,6 +21,7 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.export import grammar, logfile
+from emot.export.files import replacing
 from emot.export.grammar import Algebra
 from emot.gep import formula
 from emot.gep.genome import GenomeSpec, Population
@@ -74,9 +75,8 @@ def controller_dict(spec: GenomeSpec, character: Character, individual: Populati
 
 
 def write(path: Path, content: dict[str, Any]) -> None:
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(logfile.dumps(content, indent=1))
-    tmp.replace(path)
+    with replacing(path) as tmp:
+        tmp.write_text(logfile.dumps(content, indent=1))
 
 
 def read(path: Path) -> dict[str, Any]:

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from emot.export.files import replacing
 from emot.export.geometry import Shape, mesh, shapes, sites
 from emot.export.trajectory import Trajectory, scenario_count
 
@@ -155,7 +156,6 @@ def write(run: Path, path: Path | None = None, fps: float = 50.0) -> Path:
     trajs = [Trajectory.load(run, k) for k in range(scenario_count(run))]
     path = Path(path or run / "best.glb")
     gltf = build(trajs, fps)
-    tmp = path.with_name(path.name + ".tmp")
-    gltf.save_binary(str(tmp))
-    tmp.replace(path)
+    with replacing(path) as tmp:
+        gltf.save_binary(str(tmp))
     return path

@@ -37,9 +37,10 @@ def append(path: Path, line: dict[str, Any]) -> None:
 
 
 def write(path: Path, lines: list[dict[str, Any]]) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text("".join(dumps(x) + "\n" for x in lines))
-    tmp.replace(path)
+    from emot.export.files import replacing
+
+    with replacing(path) as tmp:
+        tmp.write_text("".join(dumps(x) + "\n" for x in lines))
 
 
 def read(path: Path, torn_tail: bool = False) -> list[dict[str, Any]]:

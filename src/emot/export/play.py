@@ -23,6 +23,7 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.export import controller
+from emot.export.files import replacing
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory
 
@@ -127,7 +128,7 @@ def write(run: Path, path: Path | None = None) -> Path:
     if not (run / "best.json").exists():
         raise EmotError(f"{run}: no best.json; play a finished run")
     path = Path(path or run / "play.html")
-    tmp = path.with_name(f".tmp-{path.name}")
-    tmp.write_text(render(run))
-    tmp.replace(path)
+    page = render(run)
+    with replacing(path) as tmp:
+        tmp.write_text(page)
     return path

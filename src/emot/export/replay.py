@@ -14,6 +14,7 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.export import controller
+from emot.export.files import replacing
 from emot.export.trajectory import trajectory_name
 from emot.sim.plain_loop import plain_loop
 
@@ -107,10 +108,8 @@ def _replay_one(run: Path, scenario: int, replace: bool) -> tuple[bool, str]:
     if same:
         return True, f"{name} reproduced exactly"
     target = old if replace or not old.exists() else run / name.replace("trajectory", "replay")
-    tmp = target.with_name(target.name + ".tmp")
-    with open(tmp, "wb") as fh:
+    with replacing(target) as tmp, open(tmp, "wb") as fh:
         np.savez(fh, **frames, body_names=names, **kept)
-    tmp.replace(target)
     how = ("" if worst is None else f" (largest qpos difference {worst:.3g})")
     if target == old:
         return False, f"{name} rewritten from the replay{how}"

@@ -18,6 +18,7 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.export import controller, logfile
+from emot.export.files import replacing
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory, scenario_count
 
@@ -335,7 +336,7 @@ def _config(path: Path) -> dict[str, Any]:
 def write(run: Path, path: Path | None = None) -> Path:
     run = Path(run)
     path = Path(path or run / "report.html")
-    tmp = path.with_name(f".tmp-{path.name}")
-    tmp.write_text(render(run))
-    tmp.replace(path)
+    page = render(run)
+    with replacing(path) as tmp:
+        tmp.write_text(page)
     return path

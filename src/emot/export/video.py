@@ -13,6 +13,7 @@ import mujoco
 import numpy as np
 
 from emot.errors import EmotError
+from emot.export.files import replacing
 from emot.export.trajectory import Trajectory
 
 
@@ -59,12 +60,11 @@ def write(run: Path, path: Path | None = None, fps: float = 30.0, width: int = 6
     run = Path(run)
     traj = Trajectory.load(run, scenario)
     path = Path(path or run / "best.mp4")
-    tmp = path.with_name(f".tmp-{path.name}")
     images = np.stack(list(frames(traj, fps, width, height)))
-    if path.suffix.lower() == ".gif":
-        iio.imwrite(tmp, images, extension=".gif", duration=1000.0 / fps, loop=0)
-    else:
-        iio.imwrite(tmp, images, extension=path.suffix or ".mp4", fps=fps, codec="libx264",
-                    macro_block_size=16)
-    tmp.replace(path)
+    with replacing(path) as tmp:
+        if path.suffix.lower() == ".gif":
+            iio.imwrite(tmp, images, extension=".gif", duration=1000.0 / fps, loop=0)
+        else:
+            iio.imwrite(tmp, images, extension=path.suffix or ".mp4", fps=fps,
+                        codec="libx264", macro_block_size=16)
     return path

@@ -61,11 +61,17 @@ def write(folder: Path, checkpoint: Checkpoint) -> None:
               "files": checkpoint.files}
     pop = checkpoint.state.population
     tmp = folder / (NAME + ".tmp")
-    with open(tmp, "wb") as fh:
-        np.savez(fh, genes=pop.genes, dc=pop.dc, constants=pop.constants,
-                 header=np.array(json.dumps(header)))
-        fh.flush()
-        os.fsync(fh.fileno())
+    try:
+        with open(tmp, "wb") as fh:
+            np.savez(fh, genes=pop.genes, dc=pop.dc, constants=pop.constants,
+                     header=np.array(json.dumps(header)))
+            fh.flush()
+            os.fsync(fh.fileno())
+    except BaseException as exc:  # a full disk: the last checkpoint stays, no half file
+        tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError) and exc.filename is None and exc.errno is not None:
+            raise OSError(exc.errno, exc.strerror, str(folder / NAME)) from exc
+        raise
     os.replace(tmp, folder / NAME)
     _fsync_dir(folder)
 

@@ -15,6 +15,7 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.export import controller
+from emot.export.files import replacing
 from emot.export.topview import top_view
 from emot.gep.genome import GenomeSpec, Population, validate
 from emot.gep.karva import compile_population
@@ -110,7 +111,6 @@ def write(folder: Path, results: list[dict[str, Any]], trained: np.ndarray, star
                "successes": sum(r["success"] for r in judged), "judged": len(judged)}
     for path, text in ((json_path, json.dumps(content, indent=1) + "\n"),
                        (svg_path, top_view(results, trained, start))):
-        tmp = path.with_name(f".tmp-{path.name}")
-        tmp.write_text(text)
-        tmp.replace(path)
+        with replacing(path) as tmp:
+            tmp.write_text(text)
     return json_path, svg_path

@@ -27,6 +27,7 @@ import numpy as np
 from emot import quality
 from emot.errors import EmotError, EmotNote
 from emot.export import controller, logfile
+from emot.export.files import replacing
 from emot.export.trajectory import trajectory_name
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
@@ -488,11 +489,9 @@ def write_trajectory(run: Run, trace: Trace) -> None:
         for name, pos in scenario.site_pos.items():
             site_pos[m.site(name).id] = pos
         path = run.folder / trajectory_name(k)
-        tmp = path.with_name(path.name + ".tmp")
-        with open(tmp, "wb") as fh:
+        with replacing(path) as tmp, open(tmp, "wb") as fh:
             np.savez(fh, time=trace.time, **{f: v[k] for f, v in trace.data.items()},
                      body_names=names, site_names=site_names, site_pos=site_pos)
-        tmp.replace(path)
 
 
 def load_run(folder: Path) -> RunResult:

@@ -25,6 +25,7 @@ import tomli_w
 
 import emot.tasks as tasks_package
 from emot.errors import EmotError
+from emot.export.files import replacing
 from emot.run import config as cfg
 from emot.run import runner
 from emot.sim.model import load
@@ -154,9 +155,8 @@ def cached(root: Path, config: cfg.RunConfig) -> dict[str, Any] | None:
 def _store(root: Path, summary: dict[str, Any]) -> None:
     folder = root / "results"
     folder.mkdir(parents=True, exist_ok=True)
-    tmp = folder / f"{summary['key']}.json.tmp"
-    tmp.write_text(json.dumps(summary, indent=1) + "\n")
-    tmp.replace(folder / f"{summary['key']}.json")
+    with replacing(folder / f"{summary['key']}.json") as tmp:
+        tmp.write_text(json.dumps(summary, indent=1) + "\n")
 
 
 def _die_with_parent() -> None:
