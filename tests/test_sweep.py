@@ -12,6 +12,7 @@ import pytest
 from emot.run import config as cfg
 from emot.run import runner
 from emot.run.sweep import key, run_sweep
+from helpers import interrupted
 
 ROOT = Path(__file__).resolve().parents[1]
 TINY = cfg.replace(cfg.RunConfig(), generations=3, duration=0.5, gep_population_size=8)
@@ -144,3 +145,17 @@ def test_rekey_files_a_reproduced_run_under_its_new_key_and_only_then(tmp_path: 
     assert rekey(tmp_path, say=said.append) == 0
     assert "not reproduced" in said[0]
     assert (tmp_path / "results" / f"{moved_key}.json").exists()
+
+
+def test_a_sweep_never_touches_a_run_another_process_is_writing(tmp_path):
+    """A second sweep over the same root (e.g. time_to_motion while quality.py runs) must
+    not resume, delete or restart a run whose folder another process holds."""
+    from emot.errors import EmotError
+    from emot.run.runner import FolderLock
+    from emot.run.sweep import run_one
+
+    folder = interrupted(TINY, tmp_path / "runs" / key(TINY))
+    before = {p.name: p.read_bytes() for p in folder.rglob("*") if p.is_file()}
+    with FolderLock(folder), pytest.raises(EmotError, match="being run by another process"):
+        run_one(TINY, str(tmp_path))
+    assert {p.name: p.read_bytes() for p in folder.rglob("*") if p.is_file()} == before

@@ -202,6 +202,17 @@ def prepare_folder(folder: Path, force: bool) -> FolderLock:
     return FolderLock(folder).acquire()
 
 
+def is_locked(folder: Path) -> bool:
+    """Whether another process holds `folder`'s lock (is writing that run) right now."""
+    if not (Path(folder) / ".lock").exists():
+        return False
+    try:
+        FolderLock(folder).acquire().release()
+    except EmotError:
+        return True
+    return False
+
+
 class FolderLock:
     """An exclusive lock on a run folder (flock on `.lock` inside it) while a process
     writes the run; a second process is refused instead of interleaving the log."""

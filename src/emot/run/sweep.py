@@ -26,8 +26,8 @@ import tomli_w
 import emot.tasks as tasks_package
 from emot.errors import EmotError
 from emot.export.files import replacing
+from emot.run import checkpoint, runner
 from emot.run import config as cfg
-from emot.run import runner
 from emot.sim.model import load
 from emot.tasks.loader import PACKAGED, load_task
 
@@ -61,13 +61,18 @@ def run_one(config: cfg.RunConfig, root: str) -> dict[str, Any]:
     """Run (or continue) one run in `root/runs/KEY` and return its summary."""
     folder = Path(root) / "runs" / key(config)
     result = None
+    if folder.exists() and runner.is_locked(folder):  # never touch a run another process
+        raise EmotError(f"{folder} is being run by another process (the same sweep started "
+                        "twice?); wait for it to end")
     if (folder / "best.json").exists():
         result = runner.load_run(folder)
     elif (folder / "checkpoint").exists():
         try:
-            result = runner.resume(folder)
+            checkpoint.read(folder / "checkpoint")
         except EmotError:  # a checkpoint cut short by a kill before it was ever complete
             shutil.rmtree(folder)
+        else:
+            result = runner.resume(folder)
     if result is None:
         if folder.exists():
             shutil.rmtree(folder)
