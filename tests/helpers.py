@@ -1,6 +1,8 @@
 """What several tests set up the same way: a user's own character and task, an interrupted
-run, a Python snippet in a fresh interpreter."""
+run, a Python snippet in a fresh interpreter, a page in headless Chromium."""
 
+import contextlib
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -44,3 +46,29 @@ def fresh_python(code: str) -> str:
     """What `code` prints in a new interpreter (stripped)."""
     return subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                           check=True).stdout.strip()
+
+
+@contextlib.contextmanager
+def chromium(url: str | None = None, viewport=(1100, 900)):
+    """A page in headless Chromium (the real browser, software GL): yields (page, errors,
+    requests), every console error and page error and every URL requested; opens `url`."""
+    from playwright.sync_api import sync_playwright
+
+    executable = shutil.which("chromium") or shutil.which("chromium-browser")
+    if executable is None:
+        pytest.fail("chromium is not installed: run `bash scripts/test.sh` (it installs it)")
+    errors, requests = [], []
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=executable, args=[
+            "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+            "--use-angle=swiftshader", "--enable-unsafe-swiftshader"])
+        page = browser.new_page(viewport={"width": viewport[0], "height": viewport[1]})
+        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("request", lambda r: requests.append(r.url))
+        if url is not None:
+            page.goto(url)
+        try:
+            yield page, errors, requests
+        finally:
+            browser.close()

@@ -15,6 +15,7 @@ from emot.export.trajectory import Trajectory
 from emot.gep.algorithm import GepConfig
 from emot.run import config as cfg
 from emot.run import runner
+from helpers import chromium
 
 ROOT = Path(__file__).resolve().parents[1]
 VALIDATOR = ROOT / "tests" / "js" / "validate_gltf.mjs"
@@ -168,22 +169,8 @@ def test_replay_that_differs_never_overwrites(run, tmp_path):
 
 
 def test_report_in_headless_chromium(run):
-    from playwright.sync_api import sync_playwright
-
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    if chromium is None:
-        pytest.fail("chromium is not installed: run `bash scripts/test.sh` (it installs it)")
     path = report.write(run)
-    errors, requests = [], []
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=[
-            "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-            "--use-angle=swiftshader", "--enable-unsafe-swiftshader"])
-        page = browser.new_page(viewport={"width": 1100, "height": 900})
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.on("request", lambda r: requests.append(r.url))
-        page.goto(path.as_uri())
+    with chromium(path.as_uri()) as (page, errors, requests):
         page.wait_for_function("window.emotPlayer !== undefined")
         duration = page.evaluate("window.emotPlayer.duration")
         t1 = page.evaluate("window.emotPlayer.time()")
@@ -197,7 +184,6 @@ def test_report_in_headless_chromium(run):
         ARTIFACTS.mkdir(exist_ok=True)
         shot = page.locator("#player").screenshot(path=str(ARTIFACTS / "report-player.png"))
         page.screenshot(path=str(ARTIFACTS / "report.png"), full_page=True)
-        browser.close()
     assert errors == []
     assert requests == [path.as_uri()]  # the page itself, nothing else (fonts inlined)
     assert typeset == len(json.loads((run / "best.json").read_text())["genes"])

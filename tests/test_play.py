@@ -16,6 +16,7 @@ import pytest
 
 from emot.export import play
 from emot.export.replay import simulate
+from helpers import chromium
 
 ROOT = Path(__file__).resolve().parents[1]
 RUN = ROOT / "tests" / "data" / "jumper-seed8"
@@ -24,28 +25,13 @@ ARTIFACTS = ROOT / "test-artifacts"
 
 @pytest.fixture(scope="module")
 def page(tmp_path_factory):
-    from playwright.sync_api import sync_playwright
-
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    if chromium is None:
-        pytest.fail("chromium is not installed: run `bash scripts/test.sh` (it installs it)")
     folder = tmp_path_factory.mktemp("play") / "run"
     shutil.copytree(RUN, folder)
     path = play.write(folder)
-    errors, requests = [], []
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=[
-            "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-            "--use-angle=swiftshader", "--enable-unsafe-swiftshader"])
-        pg = browser.new_page(viewport={"width": 1100, "height": 900})
-        pg.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        pg.on("pageerror", lambda e: errors.append(str(e)))
-        pg.on("request", lambda r: requests.append(r.url))
-        pg.goto(path.as_uri())
+    with chromium(path.as_uri()) as (pg, errors, requests):
         pg.wait_for_function("window.emotPlay !== undefined", timeout=120_000)
         pg.evaluate("window.emotPlay.pause()")
         yield pg, errors, requests, path
-        browser.close()
 
 
 def test_loads_offline_and_names_the_mujoco_it_runs(page):

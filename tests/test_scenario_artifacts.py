@@ -22,6 +22,7 @@ from emot.gep.algorithm import GepConfig
 from emot.run import config as cfg
 from emot.run import runner
 from emot.tasks.loader import load_task
+from helpers import chromium
 
 ROOT = Path(__file__).resolve().parents[1]
 VALIDATOR = ROOT / "tests" / "js" / "validate_gltf.mjs"
@@ -96,21 +97,8 @@ def test_export_picks_a_scenario(run, tmp_path):
 
 
 def test_the_report_player_switches_scenarios(run):
-    from playwright.sync_api import sync_playwright
-
-    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
-    if chromium is None:
-        pytest.fail("chromium is not installed: run `bash scripts/test.sh` (it installs it)")
     path = report.write(run)
-    errors = []
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=[
-            "--no-sandbox", "--disable-gpu", "--disable-background-networking",
-            "--use-angle=swiftshader", "--enable-unsafe-swiftshader"])
-        page = browser.new_page(viewport={"width": 1100, "height": 900})
-        page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
-        page.on("pageerror", lambda e: errors.append(str(e)))
-        page.goto(path.as_uri())
+    with chromium(path.as_uri()) as (page, errors, _):
         page.wait_for_function("window.emotPlayer !== undefined")
         options = page.locator("#scenario option").all_inner_texts()
         before = page.evaluate("window.emotPlayer.site('target')")
@@ -120,7 +108,6 @@ def test_the_report_player_switches_scenarios(run):
         chosen = page.evaluate("window.emotPlayer.scenario()")
         ARTIFACTS.mkdir(exist_ok=True)
         page.locator("#player").screenshot(path=str(ARTIFACTS / "report-scenario1.png"))
-        browser.close()
     assert errors == []
     assert len(options) == 2 and "target at (-1, 0.5)" in options[1]
     assert chosen == 1 and np.allclose(after, AWAY) and not np.allclose(before, AWAY)

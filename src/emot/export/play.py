@@ -116,6 +116,7 @@ def render(run: Path) -> str:
         "@DATA@": json.dumps(data, separators=(",", ":")).replace("</", "<\\/"),
         "@WASM@": wasm,
         "@THREE@": (VENDOR / "three.min.js").read_text(),
+        "@SCENE@": (HERE / "scene.js").read_text(),
         "@LOADER@": (VENDOR / "mujoco-wasm.js").read_text(),
     }
     for key, value in replacements.items():

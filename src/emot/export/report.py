@@ -258,6 +258,7 @@ def render(run: Path, fps: float = 30.0) -> str:
         "@DATA@": json.dumps(player_data(run, best, fps), separators=(",", ":")).replace(
             "</", "<\\/"),
         "@THREE@": (HERE / "vendor" / "three.min.js").read_text(),
+        "@SCENE@": (HERE / "scene.js").read_text(),
         "@KATEX_CSS@": (HERE / "vendor" / "katex.inline.css").read_text(),
         "@KATEX@": (HERE / "vendor" / "katex.min.js").read_text(),
     }
