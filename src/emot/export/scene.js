@@ -1,6 +1,6 @@
 /* The scene emot's pages draw (report.html, play.html): the shapes of emot.export.geometry
    as three.js meshes, one group per body, MuJoCo's Z-up world turned to three.js's Y-up.
-   emotScene(holder, shapes, bodyIds) -> {renderer, scene, world, groups, meshes}:
+   emotScene(holder, shapes, bodyIds) -> {renderer, scene, world, groups, meshes, resize}:
    groups[bodyId] is posed by the page each frame; meshes[name] is each named shape. */
 function emotScene(holder, shapes, bodyIds) {
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -35,7 +35,13 @@ function emotScene(holder, shapes, bodyIds) {
       world.add(grid);
     }
   }
-  return { renderer, scene, world, groups, meshes };
+  function resize(camera) {  // the canvas fills its holder; the camera keeps its aspect
+    const w = holder.clientWidth, h = holder.clientHeight;
+    renderer.setSize(w, h, false);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+  }
+  return { renderer, scene, world, groups, meshes, resize };
 }
 
 function emotGeometry(s) {
