@@ -1,6 +1,7 @@
-"""The fitness-case kernel: one dispatch per node with a loop per primitive (`_cases`, what
-runs) against one dispatch per node and case (the kernel before #17, kept here), on the
-quartic at 1,000 cases, population 500 of random SR-settings genomes.
+"""The fitness-case kernel (`_cases`, what runs: rows indexed in place) against two earlier
+versions kept here: rows taken as array views (#17's first version) and one dispatch per node
+and case (before #17); the quartic's SR settings, random genomes, on 10 cases (population 30)
+and 1,000 cases (population 500). All three compute the same bits (asserted).
 
     .venv/bin/python benchmarks/case_kernel.py
 """
@@ -13,9 +14,53 @@ import time
 import numba
 import numpy as np
 
-from emot.gep.evaluate import CONSTANT, VARIABLE, _cases, apply
+from emot.gep.evaluate import _ADD, _DIV, _IFNEG, _MUL, _SUB, CONSTANT, VARIABLE, _cases, apply
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
+
+
+@numba.njit(cache=True)
+def row_views(op, arg, value, size, cases, out):
+    n_pop, n_genes, length = op.shape
+    columns = np.ascontiguousarray(cases.T)
+    buf = np.empty((length + 3, cases.shape[0]))
+    for p in range(n_pop):
+        for g in range(n_genes):
+            o = op[p, g]
+            a = arg[p, g]
+            for i in range(size[p, g] - 1, -1, -1):
+                k = o[i]
+                if k == VARIABLE:
+                    buf[i, :] = columns[a[i]]
+                elif k == CONSTANT:
+                    buf[i, :] = value[p, g, i]
+                else:
+                    c = a[i]
+                    _view_rows(k, buf[i], buf[c], buf[c + 1], buf[c + 2])
+            out[p, g, :] = buf[0]
+
+
+@numba.njit(cache=True, inline="always")
+def _view_rows(k, out, x, y, z):
+    n = out.shape[0]
+    if k == 0:
+        for j in range(n):
+            out[j] = _ADD(x[j], y[j])
+    elif k == 1:
+        for j in range(n):
+            out[j] = _SUB(x[j], y[j])
+    elif k == 2:
+        for j in range(n):
+            out[j] = _MUL(x[j], y[j])
+    elif k == 3:
+        for j in range(n):
+            out[j] = _DIV(x[j], y[j])
+    elif k == 5:
+        for j in range(n):
+            out[j] = _IFNEG(x[j], y[j], z[j])
+    else:
+        for j in range(n):
+            out[j] = apply(k, x[j], y[j], z[j])
 
 
 @numba.njit(cache=True)
@@ -43,27 +88,39 @@ def per_case_dispatch(op, arg, value, size, cases, out):
                 out[p, g, j] = buf[0, j]
 
 
-def main() -> None:
+KERNELS = (_cases, row_views, per_case_dispatch)
+
+
+def measure(n_cases: int, population: int, repeats: int) -> None:
     spec = GenomeSpec(("add", "sub", "mul", "div"), ("a",), head=6, n_genes=3)
-    programs = compile_population(spec, random_population(np.random.default_rng(0), spec, 500))
-    a = np.random.default_rng(1992).uniform(-1, 1, (1000, 1))
+    programs = compile_population(spec, random_population(np.random.default_rng(0), spec,
+                                                          population))
+    a = np.random.default_rng(1992).uniform(-1, 1, (n_cases, 1))
     args = (programs.op, programs.arg, programs.value, programs.size, a)
-    outs = [np.empty((500, 3, 1000)) for _ in range(2)]
-    for f, out in zip((_cases, per_case_dispatch), outs, strict=True):
+    outs = [np.empty((population, 3, n_cases)) for _ in KERNELS]
+    for f, out in zip(KERNELS, outs, strict=True):
         f(*args, out)
-    assert np.array_equal(outs[0], outs[1], equal_nan=True)  # the same bits
-    nodes = int(programs.size.sum()) * 1000
-    times = {_cases: [], per_case_dispatch: []}
-    for _ in range(5):
-        for f, out in zip((per_case_dispatch, _cases), outs, strict=True):
+    for out in outs[1:]:
+        assert np.array_equal(outs[0], out, equal_nan=True)  # the same bits
+    nodes = int(programs.size.sum()) * n_cases * repeats
+    times = {f: [] for f in KERNELS}
+    for _ in range(5):  # alternated, so that the machine's load falls on all alike
+        for f, out in zip(KERNELS, outs, strict=True):
             start = time.perf_counter()
-            f(*args, out)
+            for _ in range(repeats):
+                f(*args, out)
             times[f].append(time.perf_counter() - start)
+    now = statistics.median(times[_cases])
+    print(f"{n_cases} cases, population {population}:")
     for f, t in times.items():
-        print(f"{f.__name__}: {statistics.median(t) * 1e3:.1f} ms per generation, "
-              f"{nodes / statistics.median(t) / 1e9:.2f} GPop/s")
-    before, now = (statistics.median(times[f]) for f in (per_case_dispatch, _cases))
-    print(f"speed-up: {before / now:.2f}x")
+        median = statistics.median(t)
+        print(f"  {f.__name__}: {median / repeats * 1e6:.1f} us per generation, "
+              f"{nodes / median / 1e9:.2f} GPop/s, {median / now:.2f}x the time of _cases")
+
+
+def main() -> None:
+    measure(10, 30, 5000)
+    measure(1000, 500, 3)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """`emot regress` beside geppy (vectorized over the cases, as its own examples write it) and
 gplearn, on the same budget: population x generations, F = {+, -, *, /}, every generation
-run (no early stop), one core each.
+run (no early stop). The peers run on one core each; emot on one core, then on all
+(`--threads`: its runs side by side, the same results).
 
 Problems: Ferreira's SR (a^4 + a^3 + a^2 + a, her 10 cases; population 30, 50 generations,
 head 6, 3 genes), Koza's quartic (the same function on 20 cases drawn in [-1, 1]), Ferreira's
@@ -8,7 +9,8 @@ SI (5n^4 + 4n^3 + 3n^2 + 2n + 1, 10 cases; population 50, 100 generations, head 
 relative error) and the quartic on 1,000 cases (population 500, 50 generations).
 
 Figures per tool and problem:
-- whole: wall seconds of the whole command, process start included, for all runs;
+- whole: wall seconds of the whole command, process start included, for all runs (a peer
+  run for fewer runs, --peer-runs: its fixed cost once plus its runs' time scaled);
 - steady: individual evaluations (one individual on all cases, operators and selection
   included) per second inside the process, start-up excluded;
 - GPop/s: node evaluations (expressed nodes x cases) per second, the unit of the fastest GP
@@ -16,6 +18,8 @@ Figures per tool and problem:
 
 The peers go into a throwaway virtual environment (benchmarks/.bench-venv-peers) on first
 use. Run: .venv/bin/python benchmarks/regress_peers.py [--runs 100] [--problems SR,quartic]
+The header line gives numba's floor: what any numba program's command costs here before it
+does any work (Python, numpy, numba, one cached kernel loaded).
 """
 
 from __future__ import annotations
@@ -34,7 +38,8 @@ import numpy as np
 from emot.gep.algorithm import Engine, GepConfig
 from emot.gep.genome import GenomeSpec
 from emot.gep.karva import compile_population
-from emot.gep.regression import RegressionProblem, raw_fitness, run_regression
+from emot.gep.regression import RegressionProblem, raw_fitness, run_regression, run_regressions
+from emot.threads import default_threads
 
 HERE = Path(__file__).resolve().parent
 DATA = HERE.parent / "tests" / "data"
@@ -167,8 +172,9 @@ def problem(p: dict, path: Path) -> RegressionProblem:
     return RegressionProblem(d[:, :1], d[:, 1], p["range"], p["precision"], p["relative"])
 
 
-def emot_whole(p: dict, path: Path, runs: int) -> float:
+def emot_whole(p: dict, path: Path, runs: int, threads: int) -> float:
     cmd = [str(EMOT), "regress", str(path), "--target", "y", "--runs", str(runs),
+           "--threads", str(threads),
            "--population", str(p["population"]), "--generations", str(p["generations"]),
            "--head", str(p["head"]), "--genes", str(p["genes"]), "--mutation",
            str(p["mutation"]), "--one-point", str(p["one_point"]), "--two-point",
@@ -180,14 +186,13 @@ def emot_whole(p: dict, path: Path, runs: int) -> float:
     return time.perf_counter() - start
 
 
-def emot_steady(p: dict, path: Path, runs: int) -> dict:
+def emot_steady(p: dict, path: Path, runs: int, threads: int) -> dict:
     eng, prob = engine(p), problem(p, path)
     run_regression(np.random.default_rng(0), eng, prob, 2)  # load the kernels
     seeds = np.random.SeedSequence(0).spawn(runs)
-    evals, start = 0, time.perf_counter()
-    for s in seeds:
-        evals += run_regression(np.random.default_rng(s), eng, prob, p["generations"],
-                                stop_on_success=False).evaluations
+    start = time.perf_counter()
+    evals = sum(r.evaluations for r in run_regressions(seeds, eng, prob, p["generations"],
+                                                       False, threads))
     seconds = time.perf_counter() - start
     return {"evaluations": evals, "seconds": seconds,
             "nodes": _emot_nodes(eng, prob, p["generations"], seeds[: max(1, runs // 10)])
@@ -227,6 +232,35 @@ def peer(tool: str, p: dict, path: Path, runs: int) -> dict:
     return result
 
 
+def scaled_whole(r: dict, scale: float) -> float:
+    """A peer's whole command for `scale` times the runs it made: its fixed cost (process
+    start, imports, data) once, its runs' time scaled."""
+    return r["whole"] - r["seconds"] + r["seconds"] * scale
+
+
+FLOOR = """
+import numba
+@numba.njit(cache=True)
+def f(x):
+    return x + 1
+f(1)
+"""
+
+
+def numba_floor() -> float:
+    """The least any numba program's command costs here: Python, numpy and numba started and
+    one cached kernel loaded and called (the second of two runs, so from the cache)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        script = Path(tmp) / "floor.py"
+        script.write_text(FLOOR)
+        times = []
+        for _ in range(4):
+            start = time.perf_counter()
+            subprocess.run([sys.executable, str(script)], check=True)
+            times.append(time.perf_counter() - start)
+    return min(times[1:])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--runs", type=int, default=100)
@@ -234,8 +268,10 @@ def main() -> None:
     ap.add_argument("--peer-runs", type=int, default=None,
                     help="runs for the peers (default: --runs); their figures are per run")
     a = ap.parse_args()
+    cores = default_threads()
     print(f"machine: {platform.machine()}, {platform.python_implementation()} "
-          f"{platform.python_version()}; {a.runs} runs per tool and problem\n")
+          f"{platform.python_version()}, {cores} cores; {a.runs} runs per tool and problem; "
+          f"numba floor (start, imports, one cached kernel): {numba_floor():.2f} s\n")
     print("| problem | tool | whole command, s | steady evaluations/s | GPop/s | "
           "emot ÷ tool, whole | emot ÷ tool, steady |\n|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
@@ -243,18 +279,23 @@ def main() -> None:
             p, path = PROBLEMS[name], data_file(name, Path(tmp))
             runs = a.runs if name != "1000 cases" else max(1, a.runs // 10)
             peer_runs = a.peer_runs or runs
-            whole = emot_whole(p, path, runs)
-            ours = emot_steady(p, path, runs)
-            eps = ours["evaluations"] / ours["seconds"]
-            print(f"| {name} | emot | {whole:.2f} | {eps:,.0f} | "
-                  f"{ours['nodes'] / ours['seconds'] / 1e9:.3f} | | |", flush=True)
+            ours = {}
+            for threads in sorted({1, cores}):
+                whole = emot_whole(p, path, runs, threads)
+                steady = emot_steady(p, path, runs, threads)
+                eps = steady["evaluations"] / steady["seconds"]
+                ours[threads] = (whole, eps)
+                print(f"| {name} | emot, {threads} core{'s' if threads > 1 else ''} | "
+                      f"{whole:.2f} | {eps:,.0f} | "
+                      f"{steady['nodes'] / steady['seconds'] / 1e9:.3f} | | |", flush=True)
             for tool in ("geppy", "gplearn"):
                 r = peer(tool, p, path, peer_runs)
-                scale = runs / peer_runs
-                t_eps = r["evaluations"] / r["seconds"]
-                print(f"| {name} | {tool} | {r['whole'] * scale:.2f} | {t_eps:,.0f} | "
-                      f"{r['nodes'] / r['seconds'] / 1e9:.4f} | "
-                      f"{r['whole'] * scale / whole:.0f}× | {eps / t_eps:.0f}× |", flush=True)
+                t_whole, t_eps = scaled_whole(r, runs / peer_runs), r["evaluations"] / r["seconds"]
+                ratios = " / ".join(f"{t_whole / ours[t][0]:.0f}×" for t in sorted(ours))
+                steady_ratios = " / ".join(f"{ours[t][1] / t_eps:.0f}×" for t in sorted(ours))
+                print(f"| {name} | {tool} | {t_whole:.2f} | {t_eps:,.0f} | "
+                      f"{r['nodes'] / r['seconds'] / 1e9:.4f} | {ratios} | {steady_ratios} |",
+                      flush=True)
 
 
 if __name__ == "__main__":

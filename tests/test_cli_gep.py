@@ -60,6 +60,17 @@ def test_regress_json(sr_csv):
     assert result["evaluations_per_second"] > 0
 
 
+def test_regress_is_the_same_at_any_thread_count(sr_csv):
+    outs = []
+    for threads in ("1", "2"):
+        code, out, err = run("regress", str(sr_csv), "--target", "y", "--runs", "6", "--json",
+                             "--generations", "15", "--seed", "3", "--threads", threads)
+        assert code == 0, err
+        outs.append({k: v for k, v in json.loads(out).items()
+                     if k != "evaluations_per_second"})
+    assert outs[0] == outs[1]
+
+
 def test_regress_with_constants(sr_csv):
     code, out, err = run("regress", str(sr_csv), "--target", "y", "--constants", "10",
                          "--constant-range", "0,3", "--integer-constants",
@@ -72,6 +83,7 @@ def test_regress_with_constants(sr_csv):
     (["--target", "z"], "no column 'z'"),
     (["--target", "y", "--mutation", "2"], "not a rate"),
     (["--target", "y", "--functions", "+,pow"], "unknown function"),
+    (["--target", "y", "--threads", "0"], "--threads must be at least 1"),
 ])
 def test_regress_errors(sr_csv, args, message):
     code, _out, err = run("regress", str(sr_csv), *args)

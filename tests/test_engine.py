@@ -6,7 +6,7 @@ import pytest
 from emot.gep.algorithm import Engine, GepConfig
 from emot.gep.fitness import adjusted, ferreira_fitness, normalized
 from emot.gep.genome import GenomeSpec
-from emot.gep.regression import RegressionProblem, run_regression
+from emot.gep.regression import RegressionProblem, run_regression, run_regressions
 from emot.gep.selection import roulette, tournament
 
 SR = np.loadtxt(__import__("pathlib").Path(__file__).parent / "data" / "ferreira2001-sr.csv",
@@ -174,3 +174,18 @@ def test_regression_results_are_the_ones_before_the_compiled_run():
     r = run_regression(np.random.default_rng(5), engine, problem, 30, stop_on_success=False)
     assert r.success_generation == RECORDED_SEED5["success"]
     assert [round(v, 6) for v in r.best_per_generation[:8]] == RECORDED_SEED5["first8"]
+
+
+def test_runs_on_threads_are_the_runs_one_by_one():
+    """run_regressions on 3 threads: each run exactly as run_regression on its own seed."""
+    engine = sr_engine()
+    problem = RegressionProblem(SR[:, :1], SR[:, 1])
+    seeds = np.random.SeedSequence(11).spawn(7)
+    alone = [run_regression(np.random.default_rng(s), engine, problem, 25, False)
+             for s in seeds]
+    for threaded in (run_regressions(seeds, engine, problem, 25, False, threads=3),
+                     run_regressions(seeds, engine, problem, 25, False, threads=1)):
+        for a, b in zip(alone, threaded, strict=True):
+            assert a.best_per_generation == b.best_per_generation
+            assert np.array_equal(a.best.genes, b.best.genes)
+            assert a.success_generation == b.success_generation

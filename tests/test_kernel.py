@@ -36,11 +36,11 @@ def test_each_matches_reference(case, seed):
 
 
 @settings(max_examples=100, deadline=None)
-@given(spec_and_population(), st.integers(0, 2**31))
-def test_cases_match_reference(case, seed):
+@given(spec_and_population(), st.integers(0, 2**31), st.sampled_from([1, 5, 40]))
+def test_cases_match_reference(case, seed, n_cases):
     spec, pop, _ = case
     rng = np.random.default_rng(seed)
-    cases = rng.normal(0, 3, (5, len(spec.terminals)))
+    cases = rng.normal(0, 3, (n_cases, len(spec.terminals)))
     out = evaluate_cases(compile_population(spec, pop), cases)
     for i in range(pop.size):
         for g in range(spec.n_genes):

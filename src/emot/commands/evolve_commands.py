@@ -97,7 +97,7 @@ def evolve(args: argparse.Namespace) -> int:
 
     config = resolve_config(args)
     if args.workers and args.threads is None:  # share the cores among local workers
-        from emot.sim.rollout import default_threads
+        from emot.threads import default_threads
 
         config = cfg.replace(config, threads=max(1, default_threads() // args.workers))
     out = Path(args.out or runner.default_folder(config))

@@ -17,7 +17,7 @@ from emot.gep.algorithm import Engine, GepConfig
 from emot.gep.genome import GenomeSpec
 from emot.gep.notation import infer_genes, parse_written, spec_for_written
 from emot.gep.primitives import lookup
-from emot.gep.regression import RegressionProblem, run_regression
+from emot.gep.regression import RegressionProblem, run_regressions
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
@@ -184,6 +184,9 @@ def _add_regress(sub: argparse._SubParsersAction) -> None:
                     help="run every generation (default: a run stops at its first perfect "
                          "solution, as Ferreira counts successes)")
     rg.add_argument("--seed", type=int, default=0)
+    rg.add_argument("--threads", type=int, default=None,
+                    help="runs evolved at once (default: all cores); the results are the "
+                         "same at any count")
     rg.add_argument("--json", action="store_true")
     rg.set_defaults(handler=regress)
 
@@ -217,6 +220,8 @@ def regress(args: argparse.Namespace) -> int:
     names, cases, target = read_cases(args.data, args.target)
     if args.runs < 1 or args.generations < 0:
         raise EmotError("--runs must be at least 1 and --generations at least 0")
+    if args.threads is not None and args.threads < 1:
+        raise EmotError(f"--threads must be at least 1, got {args.threads}")
     spec = GenomeSpec(tuple(f.strip() for f in args.functions.split(",")), names,
                       head=args.head, n_genes=args.genes, n_constants=args.constants,
                       constant_range=args.constant_range,
@@ -233,7 +238,7 @@ def regress(args: argparse.Namespace) -> int:
     problem = RegressionProblem(cases, target, args.selection_range, args.precision,
                                 args.fitness == "relative", lookup(args.link).name)
     result = regression_runs(Engine(spec, config), problem, args.generations, args.runs,
-                             args.seed, not args.all_generations)
+                             args.seed, not args.all_generations, args.threads)
     if args.json:
         print(json.dumps(result))
     else:
@@ -243,12 +248,12 @@ def regress(args: argparse.Namespace) -> int:
 
 
 def regression_runs(engine: Engine, problem: RegressionProblem, generations: int, runs: int,
-                    seed: int, stop_on_success: bool = True) -> dict:
+                    seed: int, stop_on_success: bool = True, threads: int | None = None
+                    ) -> dict:
     """R independent runs (seeds spawned from `seed`) and their summary."""
     seeds = np.random.SeedSequence(seed).spawn(runs)
     start = time.perf_counter()
-    results = [run_regression(np.random.default_rng(s), engine, problem, generations,
-                              stop_on_success) for s in seeds]
+    results = run_regressions(seeds, engine, problem, generations, stop_on_success, threads)
     elapsed = time.perf_counter() - start
     wins = [r.success_generation for r in results if r.success_generation is not None]
     best = max(results, key=lambda r: r.best_fitness)

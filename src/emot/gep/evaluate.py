@@ -99,51 +99,55 @@ def _each(op, arg, value, size, inputs, out):
 
 @numba.njit(cache=True)
 def _cases(op, arg, value, size, cases, out):
-    """Every gene on every case, node by node over all the cases at once: one dispatch per
-    node, and each primitive's loop over the cases on its own (`_rows`), which the compiler
-    vectorizes. The same scalar functions as `eval_one`, so the same bits."""
+    """Every gene on every case, node by node over all the cases at once (`gene_cases`)."""
     n_pop, n_genes, length = op.shape
-    n_cases = cases.shape[0]
     columns = np.ascontiguousarray(cases.T)  # a terminal's values side by side
-    buf = np.empty((length + 3, n_cases))
+    buf = np.empty((length + 3, cases.shape[0]))
     for p in range(n_pop):
         for g in range(n_genes):
-            o = op[p, g]
-            a = arg[p, g]
-            for i in range(size[p, g] - 1, -1, -1):
-                k = o[i]
-                if k == VARIABLE:
-                    buf[i, :] = columns[a[i]]
-                elif k == CONSTANT:
-                    buf[i, :] = value[p, g, i]
-                else:
-                    c = a[i]
-                    _rows(k, buf[i], buf[c], buf[c + 1], buf[c + 2])
-            out[p, g, :] = buf[0]
+            gene_cases(op[p, g], arg[p, g], value[p, g], size[p, g], columns, buf, out[p, g])
 
 
-@numba.njit(cache=True, inline="always")
-def _rows(k, out, x, y, z):
-    """out[j] = primitive k of (x[j], y[j], z[j]) for every case j, one loop per primitive."""
-    n = out.shape[0]
-    if k == 0:
-        for j in range(n):
-            out[j] = _ADD(x[j], y[j])
-    elif k == 1:
-        for j in range(n):
-            out[j] = _SUB(x[j], y[j])
-    elif k == 2:
-        for j in range(n):
-            out[j] = _MUL(x[j], y[j])
-    elif k == 3:
-        for j in range(n):
-            out[j] = _DIV(x[j], y[j])
-    elif k == 5:
-        for j in range(n):
-            out[j] = _IFNEG(x[j], y[j], z[j])
-    else:
-        for j in range(n):
-            out[j] = apply(k, x[j], y[j], z[j])
+@numba.njit(cache=True)
+def gene_cases(o, a, value, size, columns, buf, out):
+    """One gene's program on every case: one dispatch per node, then each primitive's own
+    loop over the cases. The same scalar functions as `eval_one`, so the same bits.
+    `columns` is `[C, N]` (a terminal's values side by side), `buf` at least
+    `[size + 3, N]`; the caller allocates both once. Rows are indexed in place, never
+    sliced: a slice is a new array view whose reference counting cost more than a small
+    problem's arithmetic (benchmarks/case_kernel.py: 3.5x faster on 10 cases, 1.1x on
+    1,000)."""
+    n = buf.shape[1]
+    for i in range(size - 1, -1, -1):
+        k = o[i]
+        c = a[i]
+        if k == VARIABLE:
+            for j in range(n):
+                buf[i, j] = columns[c, j]
+        elif k == CONSTANT:
+            x = value[i]
+            for j in range(n):
+                buf[i, j] = x
+        elif k == 0:
+            for j in range(n):
+                buf[i, j] = _ADD(buf[c, j], buf[c + 1, j])
+        elif k == 1:
+            for j in range(n):
+                buf[i, j] = _SUB(buf[c, j], buf[c + 1, j])
+        elif k == 2:
+            for j in range(n):
+                buf[i, j] = _MUL(buf[c, j], buf[c + 1, j])
+        elif k == 3:
+            for j in range(n):
+                buf[i, j] = _DIV(buf[c, j], buf[c + 1, j])
+        elif k == 5:
+            for j in range(n):
+                buf[i, j] = _IFNEG(buf[c, j], buf[c + 1, j], buf[c + 2, j])
+        else:
+            for j in range(n):
+                buf[i, j] = apply(k, buf[c, j], buf[c + 1, j], buf[c + 2, j])
+    for j in range(n):
+        out[j] = buf[0, j]
 
 
 def evaluate_each(programs: Programs, inputs: np.ndarray, out: np.ndarray | None = None

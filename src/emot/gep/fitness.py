@@ -47,13 +47,19 @@ def ferreira_fitness(predictions: np.ndarray, target: np.ndarray, selection_rang
 @numba.njit(cache=True)
 def _ferreira(pred, target, selection_range, precision, relative, out):
     for p in range(pred.shape[0]):
-        total = 0.0
-        for j in range(pred.shape[1]):
-            error = abs(pred[p, j] - target[j])
-            if relative:
-                error = 100.0 * error / abs(target[j]) if target[j] != 0 else np.inf
-            if error <= precision:
-                error = 0.0
-            if error <= selection_range:  # False for NaN
-                total += selection_range - error
-        out[p] = total
+        out[p] = ferreira_one(pred[p], target, selection_range, precision, relative)
+
+
+@numba.njit(cache=True)
+def ferreira_one(pred, target, selection_range, precision, relative):
+    """eq. (3.1a/b) for one individual's predictions `[N]`."""
+    total = 0.0
+    for j in range(pred.shape[0]):
+        error = abs(pred[j] - target[j])
+        if relative:
+            error = 100.0 * error / abs(target[j]) if target[j] != 0 else np.inf
+        if error <= precision:
+            error = 0.0
+        if error <= selection_range:  # False for NaN
+            total += selection_range - error
+    return total

@@ -50,27 +50,35 @@ def _compile(genes, dc, constants, arities, opcodes, n_functions, constant_symbo
     n_pop, n_genes, _ = genes.shape
     for p in range(n_pop):
         for g in range(n_genes):
-            sym = genes[p, g]
-            next_free = 1
-            n_const = 0
-            i = 0
-            while i < next_free:
-                s = sym[i]
-                if s < n_functions:
-                    op[p, g, i] = opcodes[s]
-                    arg[p, g, i] = next_free
-                    next_free += arities[s]
-                elif s == constant_symbol:
-                    op[p, g, i] = CONSTANT
-                    arg[p, g, i] = 0
-                    # The n-th '?' of the ORF, in level order, takes the constant at Dc[n].
-                    value[p, g, i] = constants[p, g, dc[p, g, n_const]]
-                    n_const += 1
-                else:
-                    op[p, g, i] = VARIABLE
-                    arg[p, g, i] = s - n_functions
-                i += 1
-            size[p, g] = next_free
+            size[p, g] = compile_gene(genes[p, g], dc[p, g], constants[p, g], arities,
+                                      opcodes, n_functions, constant_symbol, op[p, g],
+                                      arg[p, g], value[p, g])
+
+
+@numba.njit(cache=True)
+def compile_gene(sym, dc, constants, arities, opcodes, n_functions, constant_symbol,
+                 op, arg, value):
+    """One gene into `op`, `arg`, `value` (level order); returns its ORF length."""
+    next_free = 1
+    n_const = 0
+    i = 0
+    while i < next_free:
+        s = sym[i]
+        if s < n_functions:
+            op[i] = opcodes[s]
+            arg[i] = next_free
+            next_free += arities[s]
+        elif s == constant_symbol:
+            op[i] = CONSTANT
+            arg[i] = 0
+            # The n-th '?' of the ORF, in level order, takes the constant at Dc[n].
+            value[i] = constants[dc[n_const]]
+            n_const += 1
+        else:
+            op[i] = VARIABLE
+            arg[i] = s - n_functions
+        i += 1
+    return next_free
 
 
 def compile_population(spec: GenomeSpec, population: Population) -> Programs:

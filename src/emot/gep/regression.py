@@ -9,6 +9,8 @@ maximum - raw.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numba
@@ -16,11 +18,12 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.gep.algorithm import Engine, _tell_kernel
-from emot.gep.evaluate import _cases, _link, evaluate_cases, link
-from emot.gep.fitness import _ferreira, ferreira_fitness
+from emot.gep.evaluate import apply, evaluate_cases, gene_cases, link
+from emot.gep.fitness import ferreira_fitness, ferreira_one
 from emot.gep.genome import Population
-from emot.gep.karva import _compile, compile_population
+from emot.gep.karva import compile_gene, compile_population
 from emot.gep.primitives import lookup
+from emot.threads import default_threads
 
 
 @dataclass(frozen=True)
@@ -86,21 +89,28 @@ def raw_fitness(engine: Engine, population: Population, problem: RegressionProbl
 @numba.njit(cache=True)
 def _fused_fitness(genes, dc, constants, arities, opcodes, n_functions, constant_symbol,
                    cases, target, link_opcode, selection_range, precision, relative, out):
+    """`raw_fitness_stepwise`'s kernels one individual at a time, every buffer allocated
+    once per call: the same operations in the same order, so the same bits."""
     n_pop, n_genes, length = genes.shape
-    op = np.empty((1, n_genes, length), np.int32)
-    arg = np.empty((1, n_genes, length), np.int32)
-    value = np.empty((1, n_genes, length))
-    size = np.empty((1, n_genes), np.int32)
-    outputs = np.empty((1, n_genes, cases.shape[0]))
-    linked = np.empty((1, cases.shape[0]))
-    score = np.empty(1)
+    n_cases = cases.shape[0]
+    op = np.empty(length, np.int32)
+    arg = np.empty(length, np.int32)
+    value = np.empty(length)
+    columns = np.ascontiguousarray(cases.T)
+    buf = np.empty((length + 3, n_cases))
+    outputs = np.empty((n_genes, n_cases))
+    linked = np.empty(n_cases)
     for p in range(n_pop):
-        _compile(genes[p : p + 1], dc[p : p + 1], constants[p : p + 1], arities, opcodes,
-                 n_functions, constant_symbol, op, arg, value, size)
-        _cases(op, arg, value, size, cases, outputs)
-        _link(outputs, link_opcode, linked)
-        _ferreira(linked, target, selection_range, precision, relative, score)
-        out[p] = score[0]
+        for g in range(n_genes):
+            size = compile_gene(genes[p, g], dc[p, g], constants[p, g], arities, opcodes,
+                                n_functions, constant_symbol, op, arg, value)
+            gene_cases(op, arg, value, size, columns, buf, outputs[g])
+        for j in range(n_cases):  # as _link: left to right
+            acc = outputs[0, j]
+            for g in range(1, n_genes):
+                acc = apply(link_opcode, acc, outputs[g, j], 0.0)
+            linked[j] = acc
+        out[p] = ferreira_one(linked, target, selection_range, precision, relative)
 
 
 @dataclass(frozen=True)
@@ -147,7 +157,7 @@ def run_regression(rng: np.random.Generator, engine: Engine, problem: Regression
                          evaluated * pop.size, hist)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)  # nogil: run_regressions runs many at once
 def _run_kernel(seeds, genes, dc, constants, has_constants, generations, stop_on_success,
                 max_fitness,
                 tolerance, arities, opcodes, n_functions, constant_symbol, cases, target,
@@ -184,6 +194,25 @@ def _run_kernel(seeds, genes, dc, constants, has_constants, generations, stop_on
                 head, n_functions, n_symbols, fprob, n_constants, lo, hi, integer, rates,
                 lengths, tuning_scale)
     return generations + 1, success
+
+
+def run_regressions(seeds: Sequence[np.random.SeedSequence], engine: Engine,
+                    problem: RegressionProblem, generations: int,
+                    stop_on_success: bool = True, threads: int | None = None
+                    ) -> list[RegressionRun]:
+    """`run_regression` once per seed, on `threads` threads at once (default: every core).
+
+    A run depends only on its seed, so the results, in the seeds' order, are the same at any
+    thread count; the compiled run releases the GIL, so the threads run on their own cores."""
+    def one(seed: np.random.SeedSequence) -> RegressionRun:
+        return run_regression(np.random.default_rng(seed), engine, problem, generations,
+                              stop_on_success)
+
+    n = min(len(seeds), threads or default_threads())
+    if n <= 1:
+        return [one(s) for s in seeds]
+    with ThreadPoolExecutor(n) as pool:
+        return list(pool.map(one, seeds))
 
 
 def run_regression_stepwise(rng: np.random.Generator, engine: Engine,

@@ -19,9 +19,9 @@ import numpy as np
 from emot.gep.karva import Programs
 from emot.run.measure import Simulation, measure_programs
 from emot.sim.model import Character, from_xml
-from emot.sim.rollout import default_threads
 from emot.tasks.base import Task
 from emot.tasks.loader import load_task
+from emot.threads import default_threads
 
 
 @dataclass(frozen=True)

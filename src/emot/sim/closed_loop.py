@@ -37,7 +37,8 @@ from emot.sim.hooks import control_callback
 from emot.sim.kernels import NONFINITE_OUTPUT, OK
 from emot.sim.layout import mjdata_offsets
 from emot.sim.model import Character
-from emot.sim.rollout import Policy, Recording, Trace, default_threads, n_frames, rollout
+from emot.sim.rollout import Policy, Recording, Trace, n_frames, rollout
+from emot.threads import default_threads
 
 RECORDABLE = ("sensordata", "qpos", "qvel", "xpos", "xquat")
 RUNNING, PROBING, IDLE = 0, 1, 2  # CONTEXT.mode

@@ -13,7 +13,6 @@ that step on (its remaining frames repeat its last one); the others go on.
 
 from __future__ import annotations
 
-import os
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -31,6 +30,7 @@ from emot.sim.kernels import (
     check_state,
 )
 from emot.sim.model import Character
+from emot.threads import default_threads
 
 Policy = Callable[[np.ndarray, np.ndarray], None]  # (inputs [N, C], out ctrl [N, nu])
 
@@ -62,11 +62,6 @@ class Trace:
 
     def __getitem__(self, name: str) -> np.ndarray:
         return self.data[name]
-
-
-def default_threads() -> int:
-    return max(1, len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity")
-               else os.cpu_count() or 1)
 
 
 def n_frames(n_steps: int, every: int) -> int:
