@@ -10,7 +10,7 @@ from emot.gep.algorithm import Engine, GepConfig, GepState
 from emot.gep.evaluate import evaluate_cases, evaluate_each
 from emot.gep.genome import GenomeSpec, Population, random_population, validate
 from emot.gep.karva import Programs, compile_population
-from emot.gep.regression import RegressionProblem, run_regression
+from emot.gep.regression import RegressionProblem, run_regression, run_regressions
 
 
 def __getattr__(name: str):  # PEP 562: the estimator needs scikit-learn, the engine does not
@@ -35,5 +35,6 @@ __all__ = [
     "evaluate_each",
     "random_population",
     "run_regression",
+    "run_regressions",
     "validate",
 ]
