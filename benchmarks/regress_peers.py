@@ -280,6 +280,7 @@ def main() -> None:
             runs = a.runs if name != "1000 cases" else max(1, a.runs // 10)
             peer_runs = a.peer_runs or runs
             ours = {}
+            emot_whole(p, path, 1, 1)  # numba compiles once per install and edit: not timed
             for threads in sorted({1, cores}):
                 whole = emot_whole(p, path, runs, threads)
                 steady = emot_steady(p, path, runs, threads)
