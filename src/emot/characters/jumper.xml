@@ -4,7 +4,10 @@
      A Luxo-style hopping lamp: strong fast motors, a wide base (0.4 m, 5 kg) that
      resists tipping over (measured: benchmarks/RESULTS.md, "Jumper design"). The joints carry
      their motors' rotor inertia (armature): the knee's keeps it from reversing within one
-     frame, which otherwise lets evolution slide the lamp by vibrating it ("Motion quality").
+     frame, which otherwise lets evolution slide the lamp by vibrating it ("Motion quality"),
+     and their gears' dry friction (frictionloss 1 N m): a command under 0.1 rad/s (kv 10)
+     leaves a joint still instead of creeping, so a controller that has arrived can stand
+     (experiments/quality/RESULTS.md: 4/10 tuning seeds animator-grade with it, 0/10 without).
      Terminals are the <sensor> channels below; outputs are the <velocity> actuators, in order. -->
 <mujoco model="jumper">
   <compiler angle="radian" autolimits="true"/>
@@ -53,18 +56,18 @@
       <freejoint name="root"/>
       <geom name="base" type="box" size="0.2 0.2 0.03" mass="5" material="body"/>
       <body name="bearing" pos="0 0 0.045">
-        <joint name="k0" axis="0 0 1" armature="0.05"/>
+        <joint name="k0" axis="0 0 1" armature="0.05" frictionloss="1"/>
         <geom name="bearing" type="cylinder" size="0.07 0.015" mass="0.2" material="joint"/>
         <body name="leg_lower" pos="0 0 0.015" euler="0 0.7 0">
-          <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.2"/>
+          <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.2" frictionloss="1"/>
           <geom name="leg_lower" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                 mass="0.5" material="body"/>
           <body name="leg_upper" pos="0 0 0.33" euler="0 -1.4 0">
-            <joint name="k2" axis="0 1 0" range="-1.3 1.3" armature="0.2"/>
+            <joint name="k2" axis="0 1 0" range="-1.3 1.3" armature="0.2" frictionloss="1"/>
             <geom name="leg_upper" type="capsule" fromto="0 0 0.03 0 0 0.3" size="0.03"
                   mass="0.5" material="body"/>
             <body name="head" pos="0 0 0.33" euler="0 0.7 0">
-              <joint name="k3" axis="1 0 0" range="-1.2 1.2" armature="0.05"/>
+              <joint name="k3" axis="1 0 0" range="-1.2 1.2" armature="0.05" frictionloss="1"/>
               <geom name="head" type="capsule" fromto="0 0 0.02 0.12 0 0.05" size="0.05"
                     mass="0.4" material="head"/>
             </body>
