@@ -27,6 +27,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -45,6 +46,7 @@ HERE = Path(__file__).resolve().parent
 DATA = HERE.parent / "tests" / "data"
 VENV = HERE / ".bench-venv-peers"
 EMOT = Path(sys.executable).with_name("emot")
+REPEATS = 5  # emot's figures: the median of this many
 
 PROBLEMS = {
     "SR": dict(cases=10, population=30, generations=50, head=6, genes=3, relative=False,
@@ -181,19 +183,25 @@ def emot_whole(p: dict, path: Path, runs: int, threads: int) -> float:
            str(p["two_point"]), "--selection-range", str(p["range"]), "--precision",
            str(p["precision"]), "--fitness", "relative" if p["relative"] else "absolute",
            "--all-generations", "--json"]
-    start = time.perf_counter()
-    subprocess.run(cmd, check=True, capture_output=True)
-    return time.perf_counter() - start
+    times = []
+    for _ in range(REPEATS):
+        start = time.perf_counter()
+        subprocess.run(cmd, check=True, capture_output=True)
+        times.append(time.perf_counter() - start)
+    return statistics.median(times)
 
 
 def emot_steady(p: dict, path: Path, runs: int, threads: int) -> dict:
     eng, prob = engine(p), problem(p, path)
     run_regression(np.random.default_rng(0), eng, prob, 2)  # load the kernels
     seeds = np.random.SeedSequence(0).spawn(runs)
-    start = time.perf_counter()
-    evals = sum(r.evaluations for r in run_regressions(seeds, eng, prob, p["generations"],
-                                                       False, threads))
-    seconds = time.perf_counter() - start
+    times = []
+    for _ in range(REPEATS):  # the median: this machine is shared and noisy
+        start = time.perf_counter()
+        evals = sum(r.evaluations for r in run_regressions(seeds, eng, prob, p["generations"],
+                                                           False, threads))
+        times.append(time.perf_counter() - start)
+    seconds = statistics.median(times)
     return {"evaluations": evals, "seconds": seconds,
             "nodes": _emot_nodes(eng, prob, p["generations"], seeds[: max(1, runs // 10)])
             * runs / max(1, runs // 10)}

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Command 1 of the README: set up, then run the main job: the Jumper evolved with the EMOT
 # paper's parameters into runs/jumper-seed8 (extra arguments go to emot evolve, and win:
-# --seed 1 evolves seed 1). Seed 8 is one of the 2 of seeds 1-10 whose motion is
+# --seed 1 evolves seed 1). Seed 8 is one of the 3 of seeds 1-10 whose motion is
 # animator-grade at these parameters (experiments/quality/RESULTS.md); most seeds are not.
 set -euo pipefail
 cd "$(dirname "$0")/.."
