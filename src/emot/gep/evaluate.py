@@ -115,7 +115,7 @@ def gene_cases(o, a, value, size, columns, buf, out):
     `columns` is `[C, N]` (a terminal's values side by side), `buf` at least
     `[size + 3, N]`; the caller allocates both once. Rows are indexed in place, never
     sliced: a slice is a new array view whose reference counting cost more than a small
-    problem's arithmetic (benchmarks/case_kernel.py: 3.5x faster on 10 cases, 1.1x on
+    problem's arithmetic (benchmarks/case_kernel.py: 3.5x faster on 10 cases, 1.3x on
     1,000)."""
     n = buf.shape[1]
     for i in range(size - 1, -1, -1):
