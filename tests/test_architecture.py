@@ -27,7 +27,7 @@ def test_gep_imports_only_numpy_and_numba():
         for name in imports(path):
             top = name.split(".")[0]
             ok = (top in allowed or top in sys.stdlib_module_names or name.startswith("emot.gep")
-                  or name in ("emot.errors", "emot._numba_cache"))
+                  or name in ("emot.errors", "emot._numba_cache", "emot.threads"))
             assert ok, (path, name)
 
 
@@ -72,7 +72,7 @@ def test_importing_the_engine_loads_no_physics():
     code = ("import sys, emot.gep, emot.gep.regression, emot.errors; "
             "print(sorted(m for m in sys.modules if m.split('.')[0] in "
             "('mujoco', 'sympy', 'emot') and not m.startswith(('emot.gep', 'emot.errors', "
-            "'emot._numba_cache'))))")
+            "'emot._numba_cache', 'emot.threads'))))")
     out = fresh_python(code)
     assert out == "['emot']", out
 
