@@ -277,3 +277,46 @@ def test_every_scenario_is_visible_in_the_result(tmp_path):
         values = [s["measures"][name] for s in fit["scenarios"]]
         assert mean == pytest.approx(np.mean(values)), name
     assert fit["success"] == all(s["success"] for s in fit["scenarios"])
+
+
+def _drift_task(threshold: float):
+    """A task whose fittest individual moves the base least, and whose success asks for a
+    base that moved at least `threshold` m: the fittest fails it, some others pass."""
+    from emot.tasks.base import Task
+
+    def measure(trace):
+        pos = trace.sensor("base_pos")
+        return {"moved": np.linalg.norm(pos[:, -1, :2] - pos[:, 0, :2], axis=-1)}
+
+    return Task(name="drift", character="jumper", measure=measure,
+                success=lambda m: m["moved"] >= threshold, duration=0.5)
+
+
+def test_stop_on_success_keeps_the_fittest_that_passes(tmp_path):
+    from emot.tasks.base import Context
+
+    config = cfg.replace(TINY, stop_on_success=True)
+    probe = runner.build(tmp_path / "probe", config, task=_drift_task(0.0))
+    ev = probe.evaluator.evaluate(probe.engine.ask(probe.engine.init(
+        np.random.default_rng(config.seed))), Context(1, config.generations))
+    moved = ev.measures["moved"][:, 0]
+    threshold = float(np.sort(moved)[-3])  # three pass; the fittest (least moved) does not
+    passing = moved >= threshold
+    assert passing.sum() == 3 and not passing[np.argmin(ev.fitness)]
+
+    result = runner.evolve(config, tmp_path / "run", task=_drift_task(threshold))
+    assert [x["generation"] for x in result.log] == [1]  # stopped at the first success
+    assert result.log[0]["successes"] == 3 and result.log[0]["best_success"] is True
+    assert result.best["fitness"]["success"] is True
+    assert result.best_fitness == pytest.approx(ev.fitness[passing].min())
+    assert result.log[0]["best"] == pytest.approx(ev.fitness[passing].min())
+
+    # without the setting the same run goes on to the end, keeping the fittest
+    plain = runner.evolve(TINY, tmp_path / "plain", task=_drift_task(threshold))
+    assert len(plain.log) == TINY.generations and plain.log[0]["successes"] == 3
+    assert plain.log[0]["best"] == pytest.approx(ev.fitness.min())
+
+
+def test_stop_on_success_must_be_a_truth_value():
+    with pytest.raises(EmotError, match="stop_on_success must be true or false"):
+        cfg.loads("stop_on_success = 1\n")

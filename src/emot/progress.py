@@ -31,6 +31,8 @@ class Progress:
         flagged = f"flagged {line['flagged']}" + (f" ({reasons})" if reasons else "")
         success = ("" if line["best_success"] is None else
                    f" success {'yes' if line['best_success'] else 'no'}")
+        if line.get("successes") is not None:  # how many of the population pass
+            success += f" ({line['successes']} pass)"
         status = (f"best {line['best']:.4f} mean {line['mean'] or float('nan'):.4f} "
                   f"{evals:.0f} sims/s {flagged}{success} "
                   f"quality {'pass' if quality else 'fail'}")

@@ -42,6 +42,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     "on a ring around the character's start: one controller for any goal")
     ev.add_argument("--target-site", help="the site --targets moves (default: target)")
     ev.add_argument("--target-radius", help="the ring, INNER,OUTER metres (default 1,2)")
+    ev.add_argument("--stop-on-success", action="store_true", help="stop at the first "
+                    "generation in which a controller passes the task's success and keep "
+                    "the fittest of those (default: evolve every generation)")
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
@@ -76,7 +79,8 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           duration=args.duration, threads=args.threads,
                           cache=False if args.no_cache else None, population=args.population,
                           targets=args.targets, target_site=args.target_site,
-                          target_radius=_pair(args.target_radius))
+                          target_radius=_pair(args.target_radius),
+                          stop_on_success=True if args.stop_on_success else None)
 
 
 def _pair(text: str | None) -> tuple[float, float] | None:
@@ -118,7 +122,8 @@ def evolve(args: argparse.Namespace) -> int:
 def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     """--resume continues the run as configured: a setting beside it would be ignored."""
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
-             "task", "no_cache", "force", "targets", "target_site", "target_radius")
+             "task", "no_cache", "force", "targets", "target_site", "target_radius",
+             "stop_on_success")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "

@@ -26,7 +26,7 @@ EMOT_FUNCTIONS = ("add", "sub", "mul", "div", "ifneg")
 MAX_TARGETS = 1000  # each target is one more simulation per individual
 # settings added after runs were cached: a run's identity (emot.run.sweep.key) counts them
 # only when set, so results cached before they existed are still found
-ADDED_LATER = ("targets", "target_site", "target_radius")
+ADDED_LATER = ("targets", "target_site", "target_radius", "stop_on_success")
 
 
 @dataclass(frozen=True)
@@ -47,6 +47,10 @@ class RunConfig:
     frame_every: int = 0  # physics steps per recorded frame; 0 means the task's
     control_interval: int = 0  # physics steps per control step; 0 means the task's
     stop_fitness: float = 0.0  # stop when the best standardized fitness is at or below it
+    # stop at the first generation in which an individual passes the task's success, and
+    # keep the fittest of those (Ferreira's "a run succeeds when a solution is found"):
+    # every run still ends by `generations`, none is judged on a looser notion
+    stop_on_success: bool = False
     threads: int = 0  # physics threads; 0 means all cores
     cache: bool = True  # reuse the simulation of an already simulated phenotype
     # #15: evolve for this many targets drawn on a ring around the character's start (the
@@ -84,8 +88,9 @@ def check(c: RunConfig) -> None:
     if not c.functions or not all(isinstance(f, str) for f in c.functions):
         raise EmotError(f"functions must be a list of names, e.g. [\"add\", \"mul\"], not "
                         f"{str(list(c.functions))[:60]}")
-    if not isinstance(c.cache, bool):
-        raise EmotError(f"cache must be true or false, not {c.cache!r}")
+    for name in ("cache", "stop_on_success"):
+        if not isinstance(getattr(c, name), bool):
+            raise EmotError(f"{name} must be true or false, not {getattr(c, name)!r}")
     for name in ("seed", "generations", "head", "constants", "frame_every", "control_interval",
                  "threads", "targets"):
         value = getattr(c, name)

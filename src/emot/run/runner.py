@@ -342,12 +342,12 @@ def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook
         context = Context(state.generation + 1, generations)
         pop = run.engine.ask(state)
         ev = run.evaluator.evaluate(pop, context)
-        best = int(np.argmin(ev.fitness))
-        line = log_line(run, context, ev, time.perf_counter() - start)
+        best, solved = kept(run, ev)
+        line = log_line(run, context, ev, time.perf_counter() - start, best)
         line["best_quality"] = _best_quality(run, pop.take(np.array([best])), judged)
         line["cpu_s"] = time.process_time() - cpu  # every thread of this process
         last = context.generation >= generations
-        if last or ev.fitness[best] <= run.config.stop_fitness:
+        if last or solved or ev.fitness[best] <= run.config.stop_fitness:
             _append_log(run.folder, line)
             for hook in hooks:
                 hook(line)
@@ -364,12 +364,34 @@ def _append_log(folder: Path, line: dict[str, Any]) -> None:
     logfile.append(folder / "log.jsonl", line)
 
 
-def log_line(run: Run, context: Context, ev: Evaluation, wall: float) -> dict[str, Any]:
+def successes(run: Run, ev: Evaluation) -> np.ndarray | None:
+    """Which individuals pass the task's success in every scenario (None: no success)."""
+    if run.task.success is None:
+        return None
+    passed = np.ones(len(ev.fitness), bool)
+    for s in range(len(run.task.scenarios)):
+        verdict = run.task.success({k: v[:, s] for k, v in ev.measures.items()})
+        passed &= np.asarray(verdict, bool).reshape(len(passed))
+    return passed
+
+
+def kept(run: Run, ev: Evaluation) -> tuple[int, bool]:
+    """The individual a generation keeps, and whether the run stops on it: the fittest, or
+    with `stop_on_success` the fittest of those that pass the task's success, if any do."""
+    passed = successes(run, ev) if run.config.stop_on_success else None
+    if passed is None or not passed.any():
+        return int(np.argmin(ev.fitness)), False
+    return int(np.flatnonzero(passed)[np.argmin(ev.fitness[passed])]), True
+
+
+def log_line(run: Run, context: Context, ev: Evaluation, wall: float,
+             best: int | None = None) -> dict[str, Any]:
+    """One generation's log line; `best` is the individual it keeps (default: the fittest)."""
     std = ev.fitness
     finite = np.isfinite(std)
     adj = adjusted(std)
     norm = normalized(adj)
-    best = int(np.argmin(std))
+    best = int(np.argmin(std)) if best is None else best
     success = run.task.success(_mean_measures(ev, best)) if run.task.success else None
     return {
         "generation": context.generation,
@@ -385,6 +407,7 @@ def log_line(run: Run, context: Context, ev: Evaluation, wall: float) -> dict[st
         "simulated": ev.simulated,
         "cache_hits": ev.cache_hits,
         "best_success": None if success is None else bool(np.all(success)),
+        "successes": None if run.task.success is None else int(successes(run, ev).sum()),
         "best_measures": {k: float(v) for k, v in _mean_measures(ev, best).items()},
         "phase": context.phase,
         "wall_s": wall,

@@ -37,8 +37,9 @@ def reproduced(folder: Path) -> str | None:
     population = run.engine.ask(ck.state)
     ev = run.evaluator.evaluate(population, Context(ck.state.generation + 1,
                                                     config.generations))
-    index = int(np.argmin(ev.fitness))
-    line = runner.log_line(run, Context(ck.state.generation + 1, config.generations), ev, 0.0)
+    index, _ = runner.kept(run, ev)
+    line = runner.log_line(run, Context(ck.state.generation + 1, config.generations), ev,
+                           0.0, index)
     last = logfile.read(folder / "log.jsonl")[-1]
     for name in COMPARED:
         if line.get(name) != last.get(name):
