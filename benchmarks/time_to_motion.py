@@ -11,7 +11,11 @@ Each seed runs the paper's Table 2 (or `--population`, `--generations`); runs ar
 - median time to a good motion: per seed, the CPU-seconds until the best of a generation
   first passes (never: infinite), median over seeds.
 
+With `--stop-on-success` each run ends at its first animator-grade controller (the run's
+`stop_on_success`), so a success costs only the generations it took.
+
 Run: .venv/bin/python benchmarks/time_to_motion.py [--seeds 1-10] [--population 100]
+     [--stop-on-success]
 """
 
 from __future__ import annotations
@@ -60,14 +64,18 @@ def main() -> None:
     parser.add_argument("--seeds", default="1-10")
     parser.add_argument("--population", type=int, default=100)
     parser.add_argument("--generations", type=int, default=50)
+    parser.add_argument("--stop-on-success", action="store_true")
     parser.add_argument("--workers", type=int, default=1)
     parser.add_argument("--root", type=Path, default=HERE.parent / "experiments" / "quality",
                         help="the sweep cache (default: experiments/quality's: the same runs)")
     args = parser.parse_args()
     print(f"machine: {platform.machine()}, MuJoCo {mujoco.__version__}; Jumper, population "
-          f"{args.population}, {args.generations} generations, seeds {args.seeds}")
+          f"{args.population}, {args.generations} generations, seeds {args.seeds}"
+          f"{', stopping at the first success' if args.stop_on_success else ''}")
     configs = [cfg.replace(cfg.RunConfig(), seed=s, gep_population_size=args.population,
-                           generations=args.generations) for s in seeds(args.seeds)]
+                           generations=args.generations,
+                           stop_on_success=args.stop_on_success or None)
+               for s in seeds(args.seeds)]
     summaries = run_sweep(configs, args.root, workers=args.workers)
     cpu = np.array([s["cpu_s"] for s in summaries])
     print(f"CPU-seconds per run: median {np.median(cpu):.0f} (min {cpu.min():.0f}, max "

@@ -36,6 +36,17 @@ def test_evolve_then_config_reproduces(tmp_path):
     assert a == b
 
 
+def test_stop_on_success_is_a_setting_of_the_run(tmp_path):
+    code, _, err = emot("evolve", "jumper", *QUICK, "--stop-on-success", "--out",
+                          tmp_path / "a")
+    assert code == 0, err
+    assert "stop_on_success = true" in (tmp_path / "a" / "config.toml").read_text()
+    log = [json.loads(x) for x in (tmp_path / "a" / "log.jsonl").read_text().splitlines()]
+    assert all(isinstance(line["successes"], int) for line in log)
+    code, _, err = emot("evolve", "--resume", "--stop-on-success", "--out", tmp_path / "a")
+    assert code == 2 and "drop --stop-on-success" in err
+
+
 def test_own_character_and_task(tmp_path):
     model, task = own_character(tmp_path)
     code, out, err = emot("evolve", model, "--task", task, *QUICK, "--out", tmp_path / "run")
