@@ -199,3 +199,13 @@ def test_report_in_headless_chromium(run):
 
     pixels = iio.imread(shot)
     assert pixels[..., :3].std() > 10  # the canvas shows something
+
+
+def test_the_report_says_when_individuals_first_passed():
+    line = {"best_adjusted": 0.5, "mean_adjusted": 0.4, "best": 1.0}
+    log = [{**line, "generation": g, "successes": n} for g, n in ((1, 0), (2, 3), (3, 1))]
+    assert report.passing_note(log) == (" Individuals passing the task's success: first at "
+                                        "generation 2; 1 in the last generation.")
+    assert "first at generation 2" in report.fitness_chart(log)
+    assert "No individual passed" in report.passing_note([{**log[0]}])
+    assert report.passing_note([{**line, "generation": 1}]) == ""  # a log without the count

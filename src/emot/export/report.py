@@ -105,8 +105,21 @@ def fitness_chart(log: list[dict[str, Any]], width: int = 480, height: int = 260
                  "fitness (lower is better) of the best: "
                  f"{logfile.number(log[0]['best']):.4g} at generation {gens[0]}, "
                  f"{logfile.number(log[-1]['best']):.4g} at "
-                 f"{gens[-1]}.</p>")
+                 f"{gens[-1]}.{passing_note(log)}</p>")
     return "".join(parts)
+
+
+def passing_note(log: list[dict[str, Any]]) -> str:
+    """When individuals first passed the task's success and how many pass at the end ("" for
+    a log without the count: a task without success, or a run from before it was kept)."""
+    counts = [x.get("successes") for x in log]
+    if not counts or any(c is None for c in counts):
+        return ""
+    first = next((x["generation"] for x, c in zip(log, counts, strict=True) if c), None)
+    if first is None:
+        return " No individual passed the task's success in any generation."
+    return (f" Individuals passing the task's success: first at generation {first}; "
+            f"{counts[-1]} in the last generation.")
 
 
 def formulas(best: dict[str, Any]) -> list[dict[str, str]]:
