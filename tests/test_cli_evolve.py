@@ -47,6 +47,17 @@ def test_stop_on_success_is_a_setting_of_the_run(tmp_path):
     assert code == 2 and "drop --stop-on-success" in err
 
 
+def test_a_run_that_stops_on_success_says_so(tmp_path):
+    model, task = own_character(tmp_path)
+    task.write_text(task.read_text().replace(
+        "duration=0.3)", "duration=0.3, success=lambda m: m['tilt'] >= 0)"))
+    code, out, err = emot("evolve", model, "--task", task, *QUICK, "--stop-on-success",
+                          "--out", tmp_path / "r")
+    assert code == 0, err
+    assert "generations: 1 (stopped at the first success)" in out
+    assert "success: yes" in out
+
+
 def test_own_character_and_task(tmp_path):
     model, task = own_character(tmp_path)
     code, out, err = emot("evolve", model, "--task", task, *QUICK, "--out", tmp_path / "run")

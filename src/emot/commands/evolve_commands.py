@@ -215,11 +215,19 @@ def _interrupted(folder: Path) -> int:
     return 130
 
 
+def _stops_on_success(folder: Path) -> bool:
+    from emot.run import config as cfg
+
+    return cfg.load(folder / "config.toml").stop_on_success
+
+
 def summary(result: runner.RunResult) -> None:
     fit = result.best["fitness"]
     last = result.log[-1]
     print(f"run: {result.folder}")
-    print(f"generations: {last['generation']}, wall time: "
+    stopped = (" (stopped at the first success)" if last.get("successes") and
+               _stops_on_success(result.folder) else "")
+    print(f"generations: {last['generation']}{stopped}, wall time: "
           f"{sum(x['wall_s'] for x in result.log):.1f} s, simulated: "
           f"{sum(x['simulated'] for x in result.log)}, cache hits: "
           f"{sum(x['cache_hits'] for x in result.log)}")
