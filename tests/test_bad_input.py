@@ -120,6 +120,9 @@ def edit_best(folder, tmp_path, change):
         index=9999), "channels, not 10000"),
     (lambda b: b.update(duration=1e9), "would record"),
     (lambda b: b.update(files=5), "files must map file names"),
+    # found by tests/test_fuzz_loaders.py: a dict as the model's name was an OSError
+    (lambda b: b.update(model={"a" * 300: None}), "model must be the file name"),
+    (lambda b: b.update(model="../model.xml"), "model must be the file name"),
 ])
 def test_a_damaged_controller_file_is_named_on_replay(finished, tmp_path, change, message):
     copy = edit_best(finished, tmp_path, change)

@@ -102,7 +102,7 @@ def _check_model(path: Path, content: dict[str, Any]) -> None:
         return
     if not isinstance(files, dict) or not all(isinstance(v, str) for v in files.values()):
         raise EmotError(f"{path}: files must map file names to sha256 digests")
-    model = path.parent / str(content.get("model", "model.xml"))
+    model = path.parent / content.get("model", "model.xml")
     want = files.get("model.xml")
     if want is None or not model.is_file():
         return
@@ -116,6 +116,10 @@ def _check(path: Path, c: dict[str, Any]) -> None:
     def bad(field: str, what: str) -> EmotError:
         return EmotError(f"{path}: {field} must be {what}, not {str(c.get(field))[:60]!r}")
 
+    name = c.get("model", "model.xml")  # read beside best.json: a plain file name only
+    if (not isinstance(name, str) or not 0 < len(name) <= 255 or "/" in name or "\0" in name
+            or name in (".", "..")):
+        raise bad("model", "the file name of the model beside it (e.g. \"model.xml\")")
     for field in ("timestep", "duration"):
         v = c.get(field)
         if not isinstance(v, int | float) or isinstance(v, bool) or not 0 < v < float("inf"):
