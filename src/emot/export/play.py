@@ -43,7 +43,7 @@ def page_data(run: Path) -> dict[str, Any]:
     shapes to draw, the target site, and the recorded root path to compare with."""
     run = Path(run)
     best = controller.read(run / "best.json")
-    xml = (run / best["model"]).read_text()
+    xml = (run / best.get("model", "model.xml")).read_text()
     model = mujoco.MjModel.from_xml_string(xml)
     ctl = controller.PortableController(best, model)  # every field checked
     terminals = list(best["terminals"])

@@ -27,10 +27,11 @@ def simulate(run: Path, scenario: int = 0) -> dict[str, np.ndarray]:
     (the sites it moves put where it says)."""
     run = Path(run)
     content = controller.read(run / "best.json")
+    path = run / content.get("model", "model.xml")
     try:
-        model = mujoco.MjModel.from_xml_path(str(run / content["model"]))
+        model = mujoco.MjModel.from_xml_path(str(path))
     except ValueError as exc:
-        raise EmotError(f"{run / content['model']}: {' '.join(str(exc).split())}") from None
+        raise EmotError(f"{path}: {' '.join(str(exc).split())}") from None
     for name, pos in scenarios(content)[scenario].items():
         try:
             model.site_pos[model.site(name).id] = pos
