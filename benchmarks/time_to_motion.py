@@ -12,10 +12,13 @@ Each seed runs the paper's Table 2 (or `--population`, `--generations`); runs ar
   first passes (never: infinite), median over seeds.
 
 With `--stop-on-success` each run ends at its first animator-grade controller (the run's
-`stop_on_success`), so a success costs only the generations it took.
+`stop_on_success`), so a success costs only the generations it took. By default a full run
+delivers the fittest that passes from the last generation with one (`keep_passing`);
+`--keep-fittest` delivers the last generation's fittest (the paper's rule, the runs made
+before keep_passing existed).
 
 Run: .venv/bin/python benchmarks/time_to_motion.py [--seeds 1-10] [--population 100]
-     [--stop-on-success]
+     [--stop-on-success] [--keep-fittest]
 """
 
 from __future__ import annotations
@@ -65,6 +68,8 @@ def main() -> None:
     parser.add_argument("--population", type=int, default=100)
     parser.add_argument("--generations", type=int, default=50)
     parser.add_argument("--stop-on-success", action="store_true")
+    parser.add_argument("--keep-fittest", action="store_true",
+                        help="deliver the last generation's fittest (the paper's rule)")
     parser.add_argument("--workers", type=int, default=1)
     parser.add_argument("--root", type=Path, default=HERE.parent / "experiments" / "quality",
                         help="the sweep cache (default: experiments/quality's: the same runs)")
@@ -74,7 +79,8 @@ def main() -> None:
           f"{', stopping at the first success' if args.stop_on_success else ''}")
     configs = [cfg.replace(cfg.RunConfig(), seed=s, gep_population_size=args.population,
                            generations=args.generations,
-                           stop_on_success=args.stop_on_success or None)
+                           stop_on_success=args.stop_on_success or None,
+                           keep_passing=False if args.keep_fittest else None)
                for s in seeds(args.seeds)]
     summaries = run_sweep(configs, args.root, workers=args.workers)
     cpu = np.array([s["cpu_s"] for s in summaries])

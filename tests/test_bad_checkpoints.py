@@ -90,3 +90,33 @@ def test_the_api_raises_emot_error(interrupted):
     rewrite(interrupted, header=lambda h: {**h, "generation": -4})
     with pytest.raises(EmotError, match="not a count"):
         runner.resume(interrupted)
+
+
+def _with_keeper(folder, rows=1, generation=1, dc_shift=0, drop=None):
+    """The checkpoint given a keeper (the first `rows` individuals) as keep_passing writes it."""
+    with np.load(folder / "checkpoint" / "state.npz") as data:
+        keeper = {"keeper_genes": data["genes"][:rows], "keeper_dc": data["dc"][:rows] + dc_shift,
+                  "keeper_constants": data["constants"][:rows]}
+    keeper.pop(drop, None)
+    rewrite(folder, **keeper, header=lambda h: {**h, "keeper_generation": generation})
+
+
+@pytest.mark.parametrize(("change", "message"), [
+    ({"generation": 5}, "keeper is damaged (generation 5"),
+    ({"generation": True}, "keeper is damaged"),
+    ({"rows": 2}, "2 individuals"),
+    ({"dc_shift": 100}, "Dc symbol is outside"),
+    ({"drop": "keeper_constants"}, "keeper_constants"),
+])
+def test_a_damaged_keeper_is_named(interrupted, change, message):
+    _with_keeper(interrupted, **change)
+    assert message in resume_error(interrupted)
+
+
+def test_a_whole_keeper_resumes(interrupted):
+    _with_keeper(interrupted)
+    from emot.run import checkpoint
+
+    ck = checkpoint.read(interrupted / "checkpoint")
+    assert ck.keeper is not None and ck.keeper.generation == 1 and ck.keeper.individual.size == 1
+    assert runner.resume(interrupted).finished

@@ -320,3 +320,69 @@ def test_stop_on_success_keeps_the_fittest_that_passes(tmp_path):
 def test_stop_on_success_must_be_a_truth_value():
     with pytest.raises(EmotError, match="stop_on_success must be true or false"):
         cfg.loads("stop_on_success = 1\n")
+
+
+def _generations(config, task, tmp_path):
+    """Each generation's fitness and `moved` as the run evolves them (the runner's draws:
+    init, then tell after each generation, from one generator seeded with the seed)."""
+    from emot.tasks.base import Context
+
+    probe = runner.build(tmp_path / "probe", config, task=task)
+    rng = np.random.default_rng(config.seed)
+    state = probe.engine.init(rng)
+    out = []
+    for g in range(1, config.generations + 1):
+        ev = probe.evaluator.evaluate(probe.engine.ask(state), Context(g, config.generations))
+        out.append((ev.fitness.copy(), ev.measures["moved"][:, 0].copy()))
+        state = probe.engine.tell(rng, state, ev.fitness)
+    return out
+
+
+def test_keep_passing_delivers_the_last_generation_that_had_a_passing_one(tmp_path):
+    config = cfg.replace(TINY, generations=6)
+    gens = _generations(config, _drift_task(0.0), tmp_path)
+    most = [float(moved.max()) for _, moved in gens]
+    # the threshold: the most any individual moved after generation `g` is below it, so
+    # generation g is the last with one that passes, and the last generation has none
+    g = max(i for i in range(len(most) - 1) if most[i] > max(most[i + 1:]))
+    threshold = most[g]
+    fitness, moved = gens[g]
+    assert not moved[np.argmin(fitness)] >= threshold  # its fittest fails too
+
+    result = runner.evolve(config, tmp_path / "run", task=_drift_task(threshold))
+    assert [x["successes"] for x in result.log][g + 1:] == [0] * (len(gens) - g - 1)
+    kept = result.best["kept"]
+    assert kept["generation"] == g + 1 and kept["passes"] is True
+    assert kept["last_fittest"]["generation"] == config.generations
+    assert kept["last_fittest"]["standardized"] == pytest.approx(result.log[-1]["best"])
+    assert result.best["fitness"]["success"] is True
+    passing = moved >= threshold
+    assert result.best_fitness == pytest.approx(fitness[passing].min())
+    assert result.best["fitness"]["measures"]["moved"] >= threshold
+    # trajectory.npz is the delivered one's motion
+    model = mujoco.MjModel.from_xml_path(str(tmp_path / "run" / "model.xml"))
+    adr = model.sensor("base_pos").adr[0]
+    pos = np.load(tmp_path / "run" / "trajectory.npz")["sensordata"][:, adr:adr + 2]
+    assert np.linalg.norm(pos[-1] - pos[0]) == pytest.approx(
+        result.best["fitness"]["measures"]["moved"])
+    assert result.log[-1]["best_success"] is False
+
+    # the paper's rule: the last generation's fittest, which fails
+    fittest = runner.evolve(cfg.replace(config, keep_passing=False), tmp_path / "fittest",
+                            task=_drift_task(threshold))
+    assert fittest.best["fitness"]["success"] is False
+    assert fittest.best["kept"] == {"generation": config.generations, "passes": False,
+                                    "rule": runner.FITTEST}
+    assert fittest.best_fitness == pytest.approx(gens[-1][0].min())
+    assert strip(fittest.log) == strip(result.log)  # the same evolution either way
+
+    # the keeper survives an interruption: resume delivers the same controller
+    def stop_after(line):
+        if line["generation"] == g + 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        runner.evolve(config, tmp_path / "cut", hooks=(stop_after,),
+                      task=_drift_task(threshold))
+    resumed = runner.resume(tmp_path / "cut", task=_drift_task(threshold))
+    assert resumed.best == result.best

@@ -24,6 +24,19 @@ def test_key_is_the_result_not_how_it_is_computed() -> None:
     assert key(TINY) != key(cfg.replace(TINY, gep_mutation=0.02))
 
 
+def test_a_setting_added_later_keeps_the_runs_cached_before_it(tmp_path: Path) -> None:
+    """keep_passing came after runs were cached: its value from before (false) is the
+    identity those runs have, and a run folder's config.toml without it reads as false."""
+    before = cfg.replace(TINY, keep_passing=False)
+    assert key(before) != key(TINY)  # the new default is a new result
+    text = cfg.dumps(before)
+    old = "".join(line + "\n" for line in text.splitlines() if "keep_passing" not in line)
+    assert "keep_passing" not in old and "keep_passing" in text
+    (tmp_path / "config.toml").write_text(old)
+    assert cfg.load_run(tmp_path) == before
+    assert cfg.load(tmp_path / "config.toml") == TINY  # a config of your own: the defaults
+
+
 def _same_result(a: dict, b: dict) -> None:
     assert a["key"] == b["key"]
     assert a["final"] == b["final"]

@@ -66,7 +66,8 @@ def main() -> None:
     print("| training targets | seed | trained-on success | held-out successes (of 20) | "
           "median held-out distance | CPU |\n|---|---|---|---|---|---|")
     for size in (int(s) for s in a.sizes.split(",")):
-        configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size,
+        # keep_passing=False: the last generation's fittest, as these runs were made
+        configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size, keep_passing=False,
                                gep_population_size=a.population) for s in seeds(a.seeds)]
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))

@@ -71,7 +71,10 @@ QUICK_SEEDS = (1, 2)
 
 
 def configs(e: Experiment, quick: bool) -> list[tuple[Any, int, cfg.RunConfig]]:
-    base = cfg.replace(cfg.RunConfig(), task=e.task, **(QUICK if quick else {}))
+    # the paper's rule: a run delivers its last generation's fittest (emot's default keeps a
+    # passing one instead; these runs were cached with the paper's)
+    base = cfg.replace(cfg.RunConfig(), task=e.task, keep_passing=False,
+                       **(QUICK if quick else {}))
     out = []
     for v in values(e, quick):
         for s in QUICK_SEEDS if quick else SEEDS:

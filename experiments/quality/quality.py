@@ -3,8 +3,12 @@
 (`paper_success`), with the six quality numbers per seed.
 
     .venv/bin/python experiments/quality/quality.py [jumper] [madzia] [--seeds 1-10]
-        [--population N] [--generations G] [--stop-on-success] [--workers N] [--report]
-        [--rekey]
+        [--population N] [--generations G] [--stop-on-success] [--keep-fittest]
+        [--workers N] [--report] [--rekey]
+
+By default a run delivers the fittest controller that passes, from the last generation
+with one (emot's `keep_passing`); `--keep-fittest` is the paper's rule (the last
+generation's fittest), which the runs before keep_passing existed used.
 
 Runs are cached in experiments/quality/results (summaries, committed) and runs/ (run
 folders, ignored) by emot.run.sweep, so a second call only reports; `--report` never runs.
@@ -40,12 +44,13 @@ def seeds(text: str) -> list[int]:
 
 
 def configs(task: str, seed_list: list[int], population: int | None,
-            generations: int | None = None, stop_on_success: bool = False
-            ) -> list[cfg.RunConfig]:
+            generations: int | None = None, stop_on_success: bool = False,
+            keep_fittest: bool = False) -> list[cfg.RunConfig]:
     base = cfg.RunConfig()
     return [cfg.replace(base, task=task, seed=s, gep_population_size=population,
                         generations=generations or base.generations,
-                        stop_on_success=stop_on_success or None) for s in seed_list]
+                        stop_on_success=stop_on_success or None,
+                        keep_passing=False if keep_fittest else None) for s in seed_list]
 
 
 def table(task: str, summaries: list[dict[str, Any]]) -> str:
@@ -85,6 +90,8 @@ def main() -> None:
     p.add_argument("--generations", type=int, default=None)
     p.add_argument("--stop-on-success", action="store_true",
                    help="stop each run at its first animator-grade controller")
+    p.add_argument("--keep-fittest", action="store_true",
+                   help="deliver the last generation's fittest (the paper's rule)")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")
@@ -95,7 +102,8 @@ def main() -> None:
     if a.rekey:
         rekey(a.root.resolve())
     for task in a.tasks:
-        cs = configs(task, seeds(a.seeds), a.population, a.generations, a.stop_on_success)
+        cs = configs(task, seeds(a.seeds), a.population, a.generations, a.stop_on_success,
+                     a.keep_fittest)
         if a.report:
             summaries = [s for s in (cached(a.root.resolve(), c) for c in cs) if s]
         else:

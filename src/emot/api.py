@@ -152,7 +152,7 @@ def continue_run(folder: Path, task: Task | None = None, progress: bool = False,
     """Evolve an interrupted run from its checkpoint to the end (no artifacts)."""
     from emot.progress import Progress
 
-    config = cfg.load(folder / "config.toml") if (folder / "config.toml").exists() else None
+    config = cfg.load_run(folder) if (folder / "config.toml").exists() else None
     with Progress(config.generations if config else 0, quiet=not progress) as bar:
         return runner.resume(folder, hooks=(*hooks, bar.update), task=task,
                              executor=executor, workers=workers, trust_task=trust)

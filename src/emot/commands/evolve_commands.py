@@ -45,6 +45,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--stop-on-success", action="store_true", help="stop at the first "
                     "generation in which a controller passes the task's success and keep "
                     "the fittest of those (default: evolve every generation)")
+    ev.add_argument("--keep-fittest", action="store_true", help="deliver the last "
+                    "generation's fittest even when it fails the task's success (the "
+                    "paper's rule; default: the fittest that passes, from the last "
+                    "generation that had one)")
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
@@ -80,7 +84,8 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           cache=False if args.no_cache else None, population=args.population,
                           targets=args.targets, target_site=args.target_site,
                           target_radius=_pair(args.target_radius),
-                          stop_on_success=True if args.stop_on_success else None)
+                          stop_on_success=True if args.stop_on_success else None,
+                          keep_passing=False if args.keep_fittest else None)
 
 
 def _pair(text: str | None) -> tuple[float, float] | None:
@@ -123,7 +128,7 @@ def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     """--resume continues the run as configured: a setting beside it would be ignored."""
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
              "task", "no_cache", "force", "targets", "target_site", "target_radius",
-             "stop_on_success")
+             "stop_on_success", "keep_fittest")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "
@@ -218,7 +223,7 @@ def _interrupted(folder: Path) -> int:
 def _stops_on_success(folder: Path) -> bool:
     from emot.run import config as cfg
 
-    return cfg.load(folder / "config.toml").stop_on_success
+    return cfg.load_run(folder).stop_on_success
 
 
 def summary(result: runner.RunResult) -> None:
@@ -235,6 +240,13 @@ def summary(result: runner.RunResult) -> None:
                f", success: {'yes' if fit['success'] else 'no'}")
     print(f"best fitness: {number(fit['standardized']):.4f} (adjusted {fit['adjusted']:.4f})"
           f"{verdict}")
+    kept = result.best.get("kept", {})
+    if "last_fittest" in kept:  # keep passing: the last generation's fittest failed
+        print(f"kept from generation {kept['generation']}: the fittest that passes the "
+              f"task's success in the last generation with one (generation "
+              f"{kept['last_fittest']['generation']}'s fittest, fitness "
+              f"{number(kept['last_fittest']['standardized']):.4f}, does not pass; "
+              "--keep-fittest delivers it)")
     scenarios = fit.get("scenarios", [])
     label = f"measures (mean of {len(scenarios)} scenarios)" if scenarios else "measures"
     print(f"{label}: " + ", ".join(f"{k} {v:.4g}" for k, v in fit["measures"].items()))

@@ -1,8 +1,9 @@
 """Checkpoints: the engine state, the RNG state and the generation, written atomically.
 
-One file, `checkpoint/state.npz` (no pickle): the population arrays and a JSON header. It is
-written to a temporary name, flushed to disk, then renamed over the old one, so a checkpoint
-on disk is always whole.
+One file, `checkpoint/state.npz` (no pickle): the population arrays, the keeper's (the
+controller a run with `keep_passing` delivers if no later generation has one that passes)
+when there is one, and a JSON header. It is written to a temporary name, flushed to disk,
+then renamed over the old one, so a checkpoint on disk is always whole.
 """
 
 from __future__ import annotations
@@ -29,11 +30,21 @@ WATCHED = ("config.toml", "model.xml")  # what the run was started with: resume 
 
 
 @dataclass(frozen=True)
+class Keeper:
+    """The fittest individual that passed the task's success in the last generation that
+    had one: what a run with `keep_passing` delivers if no later generation has one."""
+
+    individual: Population  # one row
+    generation: int  # scored in this generation (the task's phase depends on it)
+
+
+@dataclass(frozen=True)
 class Checkpoint:
     state: GepState  # the population to evaluate next and its generation index
     rng_state: dict[str, Any]
     last_log: dict[str, Any] | None  # the log line of the generation just finished
     files: dict[str, str] | None = None  # sha256 of WATCHED files when the run started
+    keeper: Keeper | None = None
 
 
 def digests(run: Path) -> dict[str, str]:
@@ -60,11 +71,15 @@ def write(folder: Path, checkpoint: Checkpoint) -> None:
               "rng_state": checkpoint.rng_state, "last_log": checkpoint.last_log,
               "files": checkpoint.files}
     pop = checkpoint.state.population
+    arrays = {"genes": pop.genes, "dc": pop.dc, "constants": pop.constants}
+    if checkpoint.keeper is not None:
+        header["keeper_generation"] = checkpoint.keeper.generation
+        one = checkpoint.keeper.individual
+        arrays.update(keeper_genes=one.genes, keeper_dc=one.dc, keeper_constants=one.constants)
     tmp = folder / (NAME + ".tmp")
     try:
         with open(tmp, "wb") as fh:
-            np.savez(fh, genes=pop.genes, dc=pop.dc, constants=pop.constants,
-                     header=np.array(json.dumps(header)))
+            np.savez(fh, **arrays, header=np.array(json.dumps(header)))
             fh.flush()
             os.fsync(fh.fileno())
     except BaseException as exc:  # a full disk: the last checkpoint stays, no half file
@@ -89,6 +104,7 @@ def _fsync_dir(folder: Path) -> None:
 
 MAX_ELEMENTS = 10**8  # per array: far above any population emot can evolve
 _ARRAYS = {"genes": "i", "dc": "i", "constants": "f", "header": "U"}
+_KEEPER = {"keeper_genes": "i", "keeper_dc": "i", "keeper_constants": "f"}  # when there is one
 
 
 def read(folder: Path) -> Checkpoint:
@@ -99,11 +115,11 @@ def read(folder: Path) -> Checkpoint:
     if not path.exists():
         raise EmotError(f"{folder}: no checkpoint ({NAME}); is this a run folder?")
     try:
-        _check_members(path)
+        has_keeper = _check_members(path)
         with np.load(path, allow_pickle=False) as data:
             header = json.loads(str(data["header"]))
-            pop = Population(_symbols(data["genes"]), _symbols(data["dc"]),
-                             np.asarray(data["constants"], np.float64))
+            pop = _population(data, "")
+            one = _population(data, "keeper_") if has_keeper else None
     except (OSError, ValueError, KeyError, zipfile.BadZipFile, EOFError,
             RecursionError) as exc:
         raise EmotError(f"{path}: the checkpoint is corrupt ({_short(exc)}); it cannot be "
@@ -122,16 +138,36 @@ def read(folder: Path) -> Checkpoint:
     if files is not None and not (isinstance(files, dict) and all(
             isinstance(v, str) for v in files.values())):
         raise EmotError(f"{path}: the checkpoint's file digests are damaged")
-    return Checkpoint(GepState(pop, generation), rng_state, last, files)
+    keeper = None if one is None else _keeper(path, one, header, generation)
+    return Checkpoint(GepState(pop, generation), rng_state, last, files, keeper)
 
 
-def _check_members(path: Path) -> None:
-    """Each array's dtype kind and size from its .npy header, before reading its data."""
+def _population(data: Any, prefix: str) -> Population:
+    return Population(_symbols(data[prefix + "genes"]), _symbols(data[prefix + "dc"]),
+                      np.asarray(data[prefix + "constants"], np.float64))
+
+
+def _keeper(path: Path, one: Population, header: dict[str, Any], generation: int) -> Keeper:
+    """The keeper's generation is one already evaluated, and it is one individual (its genome
+    is checked against the run's spec by the runner, as the population's)."""
+    kept = header.get("keeper_generation")
+    if (not isinstance(kept, int) or isinstance(kept, bool) or not 1 <= kept <= generation
+            or one.size != 1):
+        raise EmotError(f"{path}: the checkpoint's keeper is damaged (generation {kept!r}, "
+                        f"{one.size} individuals)")
+    return Keeper(one, kept)
+
+
+def _check_members(path: Path) -> bool:
+    """Each array's dtype kind and size from its .npy header, before reading its data;
+    whether the checkpoint holds a keeper."""
     with zipfile.ZipFile(path) as archive:
         names = {n.removesuffix(".npy") for n in archive.namelist()}
-        if names != set(_ARRAYS):
-            raise ValueError(f"arrays {sorted(names)}, expected {sorted(_ARRAYS)}")
-        for name, kind in _ARRAYS.items():
+        expected = {**_ARRAYS, **_KEEPER} if names > set(_ARRAYS) else _ARRAYS
+        if names != set(expected):
+            raise ValueError(f"arrays {sorted(names)}, expected {sorted(_ARRAYS)} (and "
+                             f"{sorted(_KEEPER)} with a keeper)")
+        for name, kind in expected.items():
             with archive.open(name + ".npy") as fh:
                 version = np.lib.format.read_magic(fh)
                 read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
@@ -141,6 +177,7 @@ def _check_members(path: Path) -> None:
                 raise ValueError(f"{name} holds {dtype}, not {kind!r} values")
             if int(np.prod(shape, dtype=np.float64)) > MAX_ELEMENTS:
                 raise ValueError(f"{name} claims shape {shape}, over {MAX_ELEMENTS} elements")
+    return len(expected) > len(_ARRAYS)
 
 
 def _symbols(array: np.ndarray) -> np.ndarray:

@@ -24,9 +24,11 @@ from emot.gep.algorithm import GepConfig
 
 EMOT_FUNCTIONS = ("add", "sub", "mul", "div", "ifneg")
 MAX_TARGETS = 1000  # each target is one more simulation per individual
-# settings added after runs were cached: a run's identity (emot.run.sweep.key) counts them
-# only when set, so results cached before they existed are still found
-ADDED_LATER = ("targets", "target_site", "target_radius", "stop_on_success")
+# settings added after runs were cached, with the value that gives the behaviour from before
+# they existed: a run's identity (emot.run.sweep.key) counts one only when it differs, so
+# results cached before it existed are still found (and a new default is a new identity)
+ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0],
+               "stop_on_success": False, "keep_passing": False}
 
 
 @dataclass(frozen=True)
@@ -51,6 +53,10 @@ class RunConfig:
     # keep the fittest of those (Ferreira's "a run succeeds when a solution is found"):
     # every run still ends by `generations`, none is judged on a looser notion
     stop_on_success: bool = False
+    # deliver the fittest individual that passes the task's success, from the last generation
+    # that had one, when the last generation's fittest does not pass (false: the fittest of
+    # the last generation, the paper's rule). Evolution itself is the same either way.
+    keep_passing: bool = True
     threads: int = 0  # physics threads; 0 means all cores
     cache: bool = True  # reuse the simulation of an already simulated phenotype
     # #15: evolve for this many targets drawn on a ring around the character's start (the
@@ -88,7 +94,7 @@ def check(c: RunConfig) -> None:
     if not c.functions or not all(isinstance(f, str) for f in c.functions):
         raise EmotError(f"functions must be a list of names, e.g. [\"add\", \"mul\"], not "
                         f"{str(list(c.functions))[:60]}")
-    for name in ("cache", "stop_on_success"):
+    for name in ("cache", "stop_on_success", "keep_passing"):
         if not isinstance(getattr(c, name), bool):
             raise EmotError(f"{name} must be true or false, not {getattr(c, name)!r}")
     for name in ("seed", "generations", "head", "constants", "frame_every", "control_interval",
@@ -172,6 +178,22 @@ def load(path: Path) -> RunConfig:
     except OSError as exc:
         raise EmotError(f"{path}: cannot read it ({exc.strerror})") from None
     return loads(text, str(path))
+
+
+def load_run(folder: Path) -> RunConfig:
+    """A run folder's config.toml. emot writes every setting there, so one it lacks was added
+    after the run: it reads as its value from before (ADDED_LATER), as the run was made."""
+    path = Path(folder) / "config.toml"
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise EmotError(f"{path}: cannot read it ({exc.strerror})") from None
+    try:
+        data = tomllib.loads(text)
+    except (RecursionError, tomllib.TOMLDecodeError):
+        return loads(text, str(path))  # the same clear error as any config
+    before = {k: v for k, v in ADDED_LATER.items() if k not in data}
+    return from_dict({**data, **before}, str(path))
 
 
 def replace(c: RunConfig, **changes: Any) -> RunConfig:

@@ -48,7 +48,7 @@ def load(folder: Path, trust_task: bool = False) -> tuple[runner.Run, Population
     folder = Path(folder)
     if not (folder / "best.json").exists():
         raise EmotError(f"{folder}: no best.json; evaluate a finished run")
-    config = cfg.load(folder / "config.toml")
+    config = cfg.load_run(folder)
     if config.task not in PACKAGED:
         runner._check_trusted(folder, Path(config.task), trust_task)
     run = runner.build(folder, config, (folder / "model.xml").read_text())

@@ -280,7 +280,7 @@ def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
     folder = Path(folder)
     if not (folder / "config.toml").exists():
         raise EmotError(f"{folder} is not a run folder (no config.toml)")
-    config = cfg.load(folder / "config.toml")
+    config = cfg.load_run(folder)
     if task is None and config.task not in PACKAGED:
         _check_trusted(folder, Path(config.task), trust_task)
     run = build(folder, config, (folder / "model.xml").read_text(), task, executor, workers)
@@ -292,7 +292,7 @@ def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,
         _restore_log(folder, ck)
         rng = np.random.default_rng()
         rng.bit_generator.state = ck.rng_state
-        return _loop(run, ck.state, rng, hooks)
+        return _loop(run, ck.state, rng, hooks, ck.keeper)
 
 
 def _check_trusted(folder: Path, path: Path, trust_task: bool) -> None:
@@ -316,6 +316,8 @@ def _check_fits(folder: Path, run: Run, ck: checkpoint.Checkpoint) -> None:
                         f"{run.config.gep.population_size})")
     try:
         validate(run.engine.spec, pop)
+        if ck.keeper is not None:
+            validate(run.engine.spec, ck.keeper.individual)
     except EmotError as exc:
         raise EmotError(f"{where}: {exc}") from None
     if ck.state.generation >= run.config.generations:
@@ -333,8 +335,8 @@ def _restore_log(folder: Path, ck: checkpoint.Checkpoint) -> None:
     logfile.write(path, kept)
 
 
-def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook, ...]
-          ) -> RunResult:
+def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook, ...],
+          keeper: checkpoint.Keeper | None = None) -> RunResult:
     generations = run.config.generations
     judged: dict[bytes, dict[str, Any]] = {}  # the quality of each best so far, by phenotype
     while True:
@@ -343,6 +345,7 @@ def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook
         pop = run.engine.ask(state)
         ev = run.evaluator.evaluate(pop, context)
         best, solved = kept(run, ev)
+        keeper = keep(run, pop, ev, context, keeper)
         line = log_line(run, context, ev, time.perf_counter() - start, best)
         line["best_quality"] = _best_quality(run, pop.take(np.array([best])), judged)
         line["cpu_s"] = time.process_time() - cpu  # every thread of this process
@@ -351,10 +354,10 @@ def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook
             _append_log(run.folder, line)
             for hook in hooks:
                 hook(line)
-            return finish(run, pop.take(np.array([best])), ev, best)
+            return finish(run, deliver(run, pop, ev, best, context, keeper))
         state = run.engine.tell(rng, state, ev.fitness)
         checkpoint.write(run.folder / "checkpoint", checkpoint.Checkpoint(
-            state, rng.bit_generator.state, line, run.files))
+            state, rng.bit_generator.state, line, run.files, keeper))
         _append_log(run.folder, line)
         for hook in hooks:
             hook(line)
@@ -375,13 +378,74 @@ def successes(run: Run, ev: Evaluation) -> np.ndarray | None:
     return passed
 
 
+def fittest_passing(run: Run, ev: Evaluation) -> int | None:
+    """The fittest individual that passes the task's success (None: none does, or the task
+    has no success)."""
+    passed = successes(run, ev)
+    if passed is None or not passed.any():
+        return None
+    return int(np.flatnonzero(passed)[np.argmin(ev.fitness[passed])])
+
+
 def kept(run: Run, ev: Evaluation) -> tuple[int, bool]:
     """The individual a generation keeps, and whether the run stops on it: the fittest, or
     with `stop_on_success` the fittest of those that pass the task's success, if any do."""
-    passed = successes(run, ev) if run.config.stop_on_success else None
-    if passed is None or not passed.any():
+    passing = fittest_passing(run, ev) if run.config.stop_on_success else None
+    if passing is None:
         return int(np.argmin(ev.fitness)), False
-    return int(np.flatnonzero(passed)[np.argmin(ev.fitness[passed])]), True
+    return passing, True
+
+
+def keep(run: Run, pop: Population, ev: Evaluation, context: Context,
+         keeper: checkpoint.Keeper | None) -> checkpoint.Keeper | None:
+    """With `keep_passing`, the keeper after this generation: its fittest that passes, if
+    any does, else the keeper so far."""
+    if not run.config.keep_passing:
+        return None
+    passing = fittest_passing(run, ev)
+    if passing is None:
+        return keeper
+    return checkpoint.Keeper(pop.take(np.array([passing])), context.generation)
+
+
+@dataclass(frozen=True)
+class Delivery:
+    """The individual a run delivers (best.json), the evaluation it was scored in, its row
+    there, and how it was chosen (best.json's "kept")."""
+
+    individual: Population
+    ev: Evaluation
+    index: int
+    kept: dict[str, Any]
+
+
+FITTEST = "the fittest of the last generation"
+FIRST_PASSING = ("the fittest that passes the task's success, in the first generation with "
+                 "one (stop on success)")
+LAST_PASSING = ("the fittest that passes the task's success, in the last generation with "
+                "one (keep passing)")
+
+
+def deliver(run: Run, pop: Population, ev: Evaluation, best: int, context: Context,
+            keeper: checkpoint.Keeper | None) -> Delivery:
+    """What a run ends with: the generation's kept individual `best`, unless the keeper
+    passes where `best` does not (then the keeper, re-scored in its own generation, whose
+    phase its fitness depends on)."""
+    passes = successes(run, ev)
+    here = {"generation": context.generation,
+            "passes": None if passes is None else bool(passes[best])}
+    if keeper is None or passes is None or passes[best]:
+        rule = FIRST_PASSING if run.config.stop_on_success and here["passes"] else FITTEST
+        return Delivery(pop.take(np.array([best])), ev, best, {**here, "rule": rule})
+    last = {**here, "standardized": float(ev.fitness[best])}
+    kept_info = {"generation": keeper.generation, "passes": True, "rule": LAST_PASSING,
+                 "last_fittest": last}
+    if keeper.generation == context.generation:
+        index = fittest_passing(run, ev)
+        return Delivery(pop.take(np.array([index])), ev, index, kept_info)
+    again = run.evaluator.evaluate(keeper.individual,
+                                   Context(keeper.generation, run.config.generations))
+    return Delivery(keeper.individual, again, 0, kept_info)
 
 
 def log_line(run: Run, context: Context, ev: Evaluation, wall: float,
@@ -499,12 +563,18 @@ def controller_content(run: Run, best: Population, fitness: dict[str, Any]) -> d
     return content
 
 
-def finish(run: Run, best: Population, ev: Evaluation, index: int) -> RunResult:
+def final_content(run: Run, d: Delivery) -> tuple[dict[str, Any], Trace]:
+    """best.json's content for the delivered individual, and its motion."""
+    trace = best_motion(run, d.individual)
+    content = controller_content(run, d.individual, fitness_block(run, d.ev, d.index, trace))
+    content["kept"] = d.kept
+    return content, trace
+
+
+def finish(run: Run, d: Delivery) -> RunResult:
     """Write trajectory.npz, then best.json (last: its presence means "finished", so a
     kill between the two leaves a run that resume continues); return the result."""
-    trace = best_motion(run, best)
-    fitness = fitness_block(run, ev, index, trace)
-    content = controller_content(run, best, fitness)
+    content, trace = final_content(run, d)
     write_trajectory(run, trace)
     controller.write(run.folder / "best.json", content)
     log = logfile.read(run.folder / "log.jsonl")

@@ -39,9 +39,8 @@ def key(config: cfg.RunConfig) -> str:
     """Identity of a run's result: its config but how it is computed (threads, cache), the
     character's model text and the task's code, so editing either runs it again."""
     same = cfg.to_dict(cfg.replace(config, threads=0, cache=True))
-    default = cfg.to_dict(cfg.RunConfig())
-    for name in cfg.ADDED_LATER:
-        if same[name] == default[name]:
+    for name, before in cfg.ADDED_LATER.items():
+        if same[name] == before:
             del same[name]
     task = load_task(config.task)
     h = hashlib.sha256(tomli_w.dumps(same).encode())
@@ -107,7 +106,7 @@ def refresh(root: str | Path) -> int:
     for path in sorted((root / "results").glob("*.json")):
         folder = root / "runs" / path.stem
         if (folder / "best.json").exists() and (folder / "config.toml").exists():
-            config = cfg.load(folder / "config.toml")
+            config = cfg.load_run(folder)
             summary = summarize(config, runner.load_run(folder))
             if summary["key"] == path.stem and summary != json.loads(path.read_text()):
                 _store(root, summary)
@@ -128,7 +127,7 @@ def rekey(root: str | Path, say: Callable[[str], None] = print) -> int:
         folder = root / "runs" / path.stem
         if not (folder / "best.json").exists() or not (folder / "checkpoint").exists():
             continue
-        new = key(cfg.load(folder / "config.toml"))
+        new = key(cfg.load_run(folder))
         if new == path.stem:
             continue
         if (root / "results" / f"{new}.json").exists():

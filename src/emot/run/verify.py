@@ -11,8 +11,6 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-import numpy as np
-
 from emot.export import controller, logfile
 from emot.run import checkpoint, runner
 from emot.run import config as cfg
@@ -27,7 +25,7 @@ def reproduced(folder: Path) -> str | None:
     """None when the current code reproduces the finished run in `folder`; otherwise what
     differs (one line)."""
     folder = Path(folder)
-    config = cfg.load(folder / "config.toml")
+    config = cfg.load_run(folder)
     xml = (folder / "model.xml").read_text()
     task = load_task(config.task)
     if load(config.character or task.character, task.senses).xml != xml:
@@ -35,18 +33,17 @@ def reproduced(folder: Path) -> str | None:
     run = runner.build(folder, config, xml)
     ck = checkpoint.read(folder / "checkpoint")
     population = run.engine.ask(ck.state)
-    ev = run.evaluator.evaluate(population, Context(ck.state.generation + 1,
-                                                    config.generations))
+    context = Context(ck.state.generation + 1, config.generations)
+    ev = run.evaluator.evaluate(population, context)
     index, _ = runner.kept(run, ev)
-    line = runner.log_line(run, Context(ck.state.generation + 1, config.generations), ev,
-                           0.0, index)
+    line = runner.log_line(run, context, ev, 0.0, index)
     last = logfile.read(folder / "log.jsonl")[-1]
     for name in COMPARED:
         if line.get(name) != last.get(name):
             return f"{name} of the last generation: {line.get(name)} now, {last.get(name)} then"
-    best = population.take(np.array([index]))
-    trace = runner.best_motion(run, best)
-    content = runner.controller_content(run, best, runner.fitness_block(run, ev, index, trace))
+    keeper = runner.keep(run, population, ev, context, ck.keeper)
+    content, _ = runner.final_content(run, runner.deliver(run, population, ev, index,
+                                                          context, keeper))
     now, then = json.loads(json.dumps(content)), controller.read(folder / "best.json")
     # fields a later emot added (then has none of them) are not a difference in the result
     for name in then:
