@@ -209,3 +209,17 @@ def test_the_report_says_when_individuals_first_passed():
     assert "first at generation 2" in report.fitness_chart(log)
     assert "No individual passed" in report.passing_note([{**log[0]}])
     assert report.passing_note([{**line, "generation": 1}]) == ""  # a log without the count
+
+
+def test_the_report_says_how_the_controller_was_kept():
+    from emot.run import runner
+
+    kept = {"generation": 37, "passes": True, "rule": runner.LAST_PASSING,
+            "last_fittest": {"generation": 50, "passes": False, "standardized": 0.0123}}
+    rows = dict(report.kept_rows({"kept": kept}))
+    assert rows["kept"] == f"generation 37: {runner.LAST_PASSING}"
+    assert rows["the last generation's fittest"] == ("fitness 0.0123 at generation 50: fails "
+                                                     "the task's success")
+    plain = {"generation": 50, "passes": True, "rule": runner.FITTEST}
+    assert report.kept_rows({"kept": plain}) == [("kept", f"generation 50: {runner.FITTEST}")]
+    assert report.kept_rows({}) == []  # a run from before "kept" was recorded

@@ -338,7 +338,7 @@ def _generations(config, task, tmp_path):
     return out
 
 
-def test_keep_passing_delivers_the_last_generation_that_had_a_passing_one(tmp_path):
+def test_keep_passing_delivers_the_last_generation_that_had_a_passing_one(tmp_path, capsys):
     config = cfg.replace(TINY, generations=6)
     gens = _generations(config, _drift_task(0.0), tmp_path)
     most = [float(moved.max()) for _, moved in gens]
@@ -366,6 +366,10 @@ def test_keep_passing_delivers_the_last_generation_that_had_a_passing_one(tmp_pa
     assert np.linalg.norm(pos[-1] - pos[0]) == pytest.approx(
         result.best["fitness"]["measures"]["moved"])
     assert result.log[-1]["best_success"] is False
+    from emot.commands.evolve_commands import summary
+
+    summary(result)  # what `emot evolve` prints says so
+    assert f"kept from generation {g + 1}: the fittest that passes" in capsys.readouterr().out
 
     # the paper's rule: the last generation's fittest, which fails
     fittest = runner.evolve(cfg.replace(config, keep_passing=False), tmp_path / "fittest",

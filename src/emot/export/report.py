@@ -122,6 +122,21 @@ def passing_note(log: list[dict[str, Any]]) -> str:
             f"{counts[-1]} in the last generation.")
 
 
+def kept_rows(best: dict[str, Any]) -> list[tuple[str, str]]:
+    """How the run chose the controller shown (best.json's "kept"; none for a run from
+    before it was recorded)."""
+    kept = best.get("kept")
+    if not isinstance(kept, dict) or "generation" not in kept:
+        return []
+    rows = [("kept", f"generation {kept['generation']}: {kept.get('rule', '')}")]
+    last = kept.get("last_fittest")
+    if isinstance(last, dict):
+        rows.append(("the last generation's fittest",
+                     f"fitness {logfile.number(last['standardized']):.5g} at generation "
+                     f"{last['generation']}: fails the task's success"))
+    return rows
+
+
 def formulas(best: dict[str, Any]) -> list[dict[str, str]]:
     """Per gene: its actuator; the exact expression (what runs, protected functions as
     such); a shorter form when sympy finds one for the exact function (guards included) and
@@ -249,6 +264,7 @@ def render(run: Path, fps: float = 30.0) -> str:
     metrics = _table([("standardized fitness", f"{logfile.number(fit['standardized']):.5g}"),
                       ("adjusted fitness", f"{fit['adjusted']:.5g}"),
                       ("verdict", verdict or "no success test")]
+                     + kept_rows(best)
                      + [(k, f"{v:.5g}") for k, v in fit["measures"].items()]
                      + [("generations", str(len(log))),
                         ("wall time", f"{sum(x['wall_s'] for x in log):.1f} s"),
