@@ -390,3 +390,35 @@ def test_keep_passing_delivers_the_last_generation_that_had_a_passing_one(tmp_pa
                       task=_drift_task(threshold))
     resumed = runner.resume(tmp_path / "cut", task=_drift_task(threshold))
     assert resumed.best == result.best
+
+
+DRIFT_FILE = '''
+import numpy as np
+from emot.tasks.base import Task
+
+def measure(trace):
+    pos = trace.sensor("base_pos")
+    return {{"moved": np.linalg.norm(pos[:, -1, :2] - pos[:, 0, :2], axis=-1)}}
+
+TASK = Task(name="drift", character="jumper", measure=measure,
+            success=lambda m: m["moved"] >= {threshold!r}, duration=0.5)
+'''
+
+
+def test_a_run_that_kept_an_earlier_controller_is_reproduced(tmp_path):
+    """emot.run.verify (how cached sweep runs survive edits) re-scores the keeper too."""
+    from emot.run.verify import reproduced
+
+    config = cfg.replace(TINY, generations=6)
+    most = [float(moved.max()) for _, moved in _generations(config, _drift_task(0.0),
+                                                            tmp_path)]
+    g = max(i for i in range(len(most) - 1) if most[i] > max(most[i + 1:]))
+    task = tmp_path / "drift.py"
+    task.write_text(DRIFT_FILE.format(threshold=most[g]))
+    result = runner.evolve(cfg.replace(config, task=str(task)), tmp_path / "run")
+    assert result.best["kept"]["generation"] == g + 1 < config.generations
+    assert reproduced(tmp_path / "run") is None
+    best = json.loads((tmp_path / "run" / "best.json").read_text())
+    best["kept"]["generation"] = 1  # a best.json that says otherwise is not reproduced
+    (tmp_path / "run" / "best.json").write_text(json.dumps(best))
+    assert reproduced(tmp_path / "run") == "best.json's kept differs"
