@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "examples"))
 from hop_by_hand import AMPLITUDE, BIAS, OMEGA, PHASE  # noqa: E402
 
-VARIANTS = {  # name: (timestep, geom solref, geom solimp, armature of k0..k3)
+VARIANTS = {  # name: (timestep, geom solref, geom solimp, armature of k0..k3[, geom margin])
     "dt 0.01, MuJoCo's contacts, no armature (before)": (0.01, None, None, None),
     "dt 0.01, stiffer impedance (solimp 0.99)": (0.01, None, "0.99 0.999 0.001 0.5 2",
                                                  None),
@@ -38,13 +38,18 @@ VARIANTS = {  # name: (timestep, geom solref, geom solimp, armature of k0..k3)
                                                             (0.05, 0.05, 0.2, 0.05)),
     "shipped: dt 0.005, solref 0.01, armature 0.05/0.2/0.2/0.05": (0.005, "0.01 1", None,
                                                                   (0.05, 0.2, 0.2, 0.05)),
+    # contacts act from `margin` away (each geom's; a pair's is the sum): no late contact,
+    # but the character rests that far above the floor
+    "shipped + geom margin 2 mm": (0.005, "0.01 1", None, (0.05, 0.2, 0.2, 0.05), 0.002),
+    "shipped + geom margin 4 mm": (0.005, "0.01 1", None, (0.05, 0.2, 0.2, 0.05), 0.004),
 }
 
 
 def variant(model: mujoco.MjModel, dt: float, solref: str | None, solimp: str | None,
-            armature: tuple[float, ...] | None) -> mujoco.MjModel:
+            armature: tuple[float, ...] | None, margin: float = 0.0) -> mujoco.MjModel:
     """The model with these settings (all of them runtime fields: no recompiling)."""
     model.opt.timestep = dt
+    model.geom_margin[:] = margin
     model.geom_solref[:] = [float(v) for v in (solref or "0.02 1").split()]
     model.geom_solimp[:] = [float(v) for v in (solimp or "0.9 0.95 0.001 0.5 2").split()]
     for k, a in enumerate(armature or (0.005,) * 4):  # 0.005: the joints' default before
@@ -62,8 +67,9 @@ def hand_hop(model: mujoco.MjModel, data: mujoco.MjData) -> None:
     data.ctrl[:] = [0.0, k1, k2, 0.0]
 
 
-def simulate(model: mujoco.MjModel, policy) -> tuple[dict[str, float], float]:
-    """emot.quality of 20 s, frames every 0.01 s; distance to the target / start distance."""
+def simulate(model: mujoco.MjModel, policy) -> tuple[dict[str, float], float, float]:
+    """emot.quality of 20 s, frames every 0.01 s; distance to the target / start distance;
+    the nearest contact at the end (m; above 0: resting above the floor)."""
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
     every = max(1, round(0.01 / model.opt.timestep))
@@ -78,7 +84,8 @@ def simulate(model: mujoco.MjModel, policy) -> tuple[dict[str, float], float]:
     t, qpos, qvel = (np.array(x) for x in zip(*frames, strict=True))
     target = model.site("target").pos[:2]
     dist = np.hypot(*(qpos[-1, :2] - target)) / np.hypot(*(qpos[0, :2] - target))
-    return quality.assess(model, t, qpos, qvel), float(dist)
+    gap = min((float(c.dist) for c in data.contact[:data.ncon]), default=float("nan"))
+    return quality.assess(model, t, qpos, qvel), float(dist), gap
 
 
 def main() -> None:
@@ -97,13 +104,14 @@ def main() -> None:
                                                 evolved)
     print(f"MuJoCo {mujoco.__version__}")
     for name, (xml, policy) in motions.items():
-        print(f"\n{name}\n| variant | sinking | chatter | final distance | tilt |")
-        print("|---|---|---|---|---|")
+        print(f"\n{name}\n| variant | sinking | chatter | final distance | tilt | "
+              "nearest contact at the end |")
+        print("|---|---|---|---|---|---|")
         for label, settings in VARIANTS.items():
             model = variant(mujoco.MjModel.from_xml_string(xml), *settings)
-            q, dist = simulate(model, policy)
+            q, dist, gap = simulate(model, policy)
             print(f"| {label} | {100 * q['penetration']:.2f} cm | {q['chatter']:.2f}/s | "
-                  f"{100 * dist:.1f} % | {q['tilt']:.1f}° |")
+                  f"{100 * dist:.1f} % | {q['tilt']:.1f}° | {1000 * gap:+.1f} mm |")
 
 
 if __name__ == "__main__":
