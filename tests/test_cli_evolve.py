@@ -47,6 +47,16 @@ def test_stop_on_success_is_a_setting_of_the_run(tmp_path):
     assert code == 2 and "drop --stop-on-success" in err
 
 
+def test_keep_fittest_is_a_setting_of_the_run(tmp_path):
+    code, _, err = emot("evolve", "jumper", *QUICK, "--keep-fittest", "--out", tmp_path / "a")
+    assert code == 0, err
+    assert "keep_passing = false" in (tmp_path / "a" / "config.toml").read_text()
+    best = json.loads((tmp_path / "a" / "best.json").read_text())
+    assert best["kept"]["rule"] == "the fittest of the last generation"
+    code, _, err = emot("evolve", "--resume", "--keep-fittest", "--out", tmp_path / "a")
+    assert code == 2 and "drop --keep-fittest" in err
+
+
 def test_a_run_that_stops_on_success_says_so(tmp_path):
     model, task = own_character(tmp_path)
     task.write_text(task.read_text().replace(
