@@ -29,6 +29,8 @@ def test_a_setting_added_later_keeps_the_runs_cached_before_it(tmp_path: Path) -
     identity those runs have, and a run folder's config.toml without it reads as false."""
     before = cfg.replace(TINY, keep_passing=False)
     assert key(before) != key(TINY)  # the new default is a new result
+    stops = cfg.replace(TINY, stop_on_success=True)  # it keeps what it stops on either way
+    assert key(stops) == key(cfg.replace(stops, keep_passing=False))
     text = cfg.dumps(before)
     old = "".join(line + "\n" for line in text.splitlines() if "keep_passing" not in line)
     assert "keep_passing" not in old and "keep_passing" in text

@@ -37,7 +37,10 @@ Done = Callable[[int, dict[str, Any]], None]
 
 def key(config: cfg.RunConfig) -> str:
     """Identity of a run's result: its config but how it is computed (threads, cache), the
-    character's model text and the task's code, so editing either runs it again."""
+    character's model text and the task's code, so editing either runs it again. A run
+    that stops on success keeps what it stops on either way: keep_passing changes nothing."""
+    if config.stop_on_success:
+        config = cfg.replace(config, keep_passing=False)
     same = cfg.to_dict(cfg.replace(config, threads=0, cache=True))
     for name, before in cfg.ADDED_LATER.items():
         if same[name] == before:
