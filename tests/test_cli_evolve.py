@@ -57,6 +57,48 @@ def test_keep_fittest_is_a_setting_of_the_run(tmp_path):
     assert code == 2 and "drop --keep-fittest" in err
 
 
+def _with_success(task, rule: str):
+    task.write_text(task.read_text().replace("duration=0.3)", f"duration=0.3, success={rule})"))
+    return task
+
+
+def test_attempts_run_new_seeds_until_one_passes(tmp_path):
+    model, task = own_character(tmp_path)
+    _with_success(task, "lambda m: m['tilt'] < 0")  # never: every attempt runs
+    code, out, err = emot("evolve", model, "--task", task, *QUICK, "--attempts", "2",
+                          "--out", tmp_path / "r")
+    assert code == 0, err
+    assert "attempt 1 of 2 (seed 1) did not pass the task's success; attempt 2: seed 1001" \
+        in out
+    assert f"run: {tmp_path / 'r-attempt2'}" in out  # the summary is the last attempt's
+    assert "seed = 1001" in (tmp_path / "r-attempt2" / "config.toml").read_text()
+    assert "seed = 1\n" in (tmp_path / "r" / "config.toml").read_text()
+
+    model, task = own_character(tmp_path, task_file="always.py")
+    _with_success(task, "lambda m: m['tilt'] >= 0")  # always: the first attempt passes
+    code, out, err = emot("evolve", model, "--task", task, *QUICK, "--attempts", "3",
+                          "--out", tmp_path / "p")
+    assert code == 0, err
+    assert "did not pass" not in out and not (tmp_path / "p-attempt2").exists()
+
+
+def test_attempts_need_a_success_test_and_a_free_folder(tmp_path):
+    model, task = own_character(tmp_path)
+    code, _, err = emot("evolve", model, "--task", task, *QUICK, "--attempts", "2",
+                        "--out", tmp_path / "r")
+    assert code == 2 and "attempts need a task with a success test" in err
+    _with_success(task, "lambda m: m['tilt'] < 0")
+    (tmp_path / "r-attempt2").mkdir()
+    (tmp_path / "r-attempt2" / "mine.txt").write_text("keep me")
+    code, _, err = emot("evolve", model, "--task", task, *QUICK, "--attempts", "2",
+                        "--out", tmp_path / "r")
+    assert code == 2 and "r-attempt2 already holds a run" in err
+    assert not (tmp_path / "r").exists()  # refused before the first attempt ran
+    code, _, err = emot("evolve", model, "--task", task, *QUICK, "--attempts", "0",
+                        "--out", tmp_path / "z")
+    assert code == 2 and "attempts must be a whole number >= 1" in err
+
+
 def test_a_run_that_stops_on_success_says_so(tmp_path):
     model, task = own_character(tmp_path)
     task.write_text(task.read_text().replace(

@@ -18,7 +18,7 @@ from emot.run import config as cfg
 from emot.run import runner
 from emot.run.runner import Hook, RunResult
 from emot.tasks.base import Task
-from emot.tasks.loader import PACKAGED
+from emot.tasks.loader import PACKAGED, load_task
 
 # the CLI's option names -> RunConfig fields (gep_ prefix: GepConfig fields)
 _CLI_NAMES = {"population": "gep_population_size", "generations": "generations",
@@ -75,7 +75,7 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
            force: bool = False, resume: bool = False, video: bool = True, glb: bool = True,
            report: bool = True, progress: bool = False, hooks: tuple[Hook, ...] = (),
            executor: Any = None, workers: int = 0, trust: bool = False,
-           **given: Any) -> RunResult:
+           attempts: int = 1, **given: Any) -> RunResult:
     """Evolve a controller, write the run folder and its artifacts; returns the result.
 
     `character`: a packaged name (`"jumper"`, `"madzia"`: its own task too) or an MJCF file
@@ -85,6 +85,8 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
     `glb`, `report`: the artifacts written at the end. `progress`: the CLI's progress
     output on stderr. `executor` (any concurrent.futures.Executor, e.g. a Dask client's)
     simulates on its workers, in `workers` chunks a generation (0: this machine's cores).
+    `attempts`: up to this many independent runs until one passes the task's success
+    (`run_attempts`); the result is the one that passed, or the last.
     """
     given_task = task if isinstance(task, Task) else None
     conf = run_config(config, character, None if given_task else task, **given)
@@ -94,8 +96,46 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
     if resume:
         return _resume(folder, given_task, video, glb, report, progress, hooks, executor,
                        workers, trust)
-    result = run(conf, folder, force, given_task, progress, hooks, executor, workers)
+    result = run_attempts(conf, folder, attempts, force, given_task, progress, hooks,
+                          executor, workers)
     write_artifacts(result.folder, video=video, glb=glb, report=report)
+    return result
+
+
+ATTEMPT_STRIDE = 1000  # attempt k (from 0) of seed s runs seed s + ATTEMPT_STRIDE * k
+
+
+def attempt_folder(folder: Path, k: int) -> Path:
+    """Where attempt k (from 0) runs: the folder itself, then FOLDER-attempt2, ..."""
+    return folder if k == 0 else folder.with_name(f"{folder.name}-attempt{k + 1}")
+
+
+def run_attempts(config: cfg.RunConfig, folder: Path, attempts: int = 1, force: bool = False,
+                 task: Task | None = None, progress: bool = False, hooks: tuple[Hook, ...] = (),
+                 executor: Any = None, workers: int = 0,
+                 say: Callable[[str], None] = lambda _: None) -> RunResult:
+    """Up to `attempts` independent runs (seeds seed, seed + 1000, ...; folders `folder`,
+    FOLDER-attempt2, ...), one after another until one passes the task's success: restarts
+    buy a good motion for less CPU than a larger population (experiments/quality,
+    attempts.py). Returns the run that passed, or the last one."""
+    if not isinstance(attempts, int) or isinstance(attempts, bool) or attempts < 1:
+        raise EmotError(f"attempts must be a whole number >= 1, not {attempts!r}")
+    if attempts > 1 and (task or load_task(config.task)).success is None:
+        raise EmotError("attempts need a task with a success test (Task(success=...)): "
+                        "an attempt ends the search when its controller passes")
+    folders = [attempt_folder(Path(folder), k) for k in range(attempts)]
+    for path in folders[1:]:  # refuse before the first attempt runs, as a single run does
+        if path.exists() and any(path.iterdir()) and not force:
+            raise EmotError(f"{path} already holds a run; --force replaces it, or choose "
+                            "another --out")
+    for k, path in enumerate(folders):
+        conf = cfg.replace(config, seed=config.seed + ATTEMPT_STRIDE * k)
+        result = run(conf, path, force, task, progress, hooks, executor, workers)
+        if result.best["fitness"]["success"] or k + 1 == attempts:
+            break
+        say(f"attempt {k + 1} of {attempts} (seed {conf.seed}) did not pass the task's "
+            f"success; attempt {k + 2}: seed {conf.seed + ATTEMPT_STRIDE} in "
+            f"{folders[k + 1]}")
     return result
 
 

@@ -49,6 +49,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     "generation's fittest even when it fails the task's success (the "
                     "paper's rule; default: the fittest that passes, from the last "
                     "generation that had one)")
+    ev.add_argument("--attempts", type=int, default=None, help="up to N independent runs "
+                    "(seeds S, S+1000, ...; folders OUT, OUT-attempt2, ...) until one passes "
+                    "the task's success; the artifacts are the passing one's (default 1)")
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
@@ -117,18 +120,25 @@ def evolve(args: argparse.Namespace) -> int:
         return _resume(out, args)
     with _executor(args) as (executor, workers):
         try:
-            result = api.run(config, out, args.force, progress=not args.quiet,
-                             executor=executor, workers=workers)
-        except KeyboardInterrupt:
-            return _interrupted(out)
+            result = api.run_attempts(config, out, _attempts(args), args.force,
+                                      progress=not args.quiet, executor=executor,
+                                      workers=workers, say=print)
+        except KeyboardInterrupt:  # the attempt that was running: the last one begun
+            begun = [f for k in range(_attempts(args))
+                     if (f := api.attempt_folder(out, k)).exists()]
+            return _interrupted(begun[-1] if begun else out)
     return _finish(result, args)
+
+
+def _attempts(args: argparse.Namespace) -> int:
+    return 1 if args.attempts is None else args.attempts
 
 
 def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     """--resume continues the run as configured: a setting beside it would be ignored."""
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
              "task", "no_cache", "force", "targets", "target_site", "target_radius",
-             "stop_on_success", "keep_fittest")
+             "stop_on_success", "keep_fittest", "attempts")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "
