@@ -86,3 +86,18 @@ def test_one_name_for_the_task_in_folder_file_and_report(tmp_path, monkeypatch):
     assert result.best["task"] == "stand"
     assert "<title>emot report: stand - stand-seed1</title>" in \
         (result.folder / "report.html").read_text()
+
+
+def test_attempts_through_the_api_write_the_artifacts_of_the_one_returned(tmp_path):
+    from emot.tasks.base import Task
+
+    never = Task(name="never", character="jumper", success=lambda m: m["distance"] < 0,
+                 measure=lambda trace: {"distance": trace.sensor("base_pos")[:, -1, 0] * 0 + 1},
+                 duration=0.3)
+    result = emot.evolve(task=never, out=tmp_path / "r", attempts=2, **QUICK, video=False,
+                         glb=False)
+    assert result.folder == tmp_path / "r-attempt2" and result.best["fitness"]["success"] is False
+    assert (tmp_path / "r-attempt2" / "report.html").exists()
+    assert not (tmp_path / "r" / "report.html").exists()  # only the returned one's
+    with pytest.raises(emot.EmotError, match="resume continues one run"):
+        emot.evolve(out=tmp_path / "r", resume=True, attempts=2)

@@ -94,6 +94,8 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
         conf = cfg.replace(conf, task=given_task.name)
     folder = Path(out) if out is not None else runner.default_folder(conf, given_task)
     if resume:
+        if attempts != 1:
+            raise EmotError("resume continues one run; attempts apply to a new one")
         return _resume(folder, given_task, video, glb, report, progress, hooks, executor,
                        workers, trust)
     result = run_attempts(conf, folder, attempts, force, given_task, progress, hooks,
