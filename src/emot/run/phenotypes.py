@@ -31,6 +31,7 @@ class Evaluation:
     simulated: int  # individuals simulated this generation
     cache_hits: int
     warnings: dict[str, int] = field(default_factory=dict)  # MuJoCo warning -> simulations
+    passed: np.ndarray | None = None  # who passes the task's success: runner.successes, once
 
 
 @dataclass

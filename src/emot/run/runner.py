@@ -368,14 +368,17 @@ def _append_log(folder: Path, line: dict[str, Any]) -> None:
 
 
 def successes(run: Run, ev: Evaluation) -> np.ndarray | None:
-    """Which individuals pass the task's success in every scenario (None: no success)."""
+    """Which individuals pass the task's success in every scenario (None: no success);
+    judged once per evaluation (the log line, the stop and the keeper all ask)."""
     if run.task.success is None:
         return None
-    passed = np.ones(len(ev.fitness), bool)
-    for s in range(len(run.task.scenarios)):
-        verdict = run.task.success({k: v[:, s] for k, v in ev.measures.items()})
-        passed &= np.asarray(verdict, bool).reshape(len(passed))
-    return passed
+    if ev.passed is None:
+        passed = np.ones(len(ev.fitness), bool)
+        for s in range(len(run.task.scenarios)):
+            verdict = run.task.success({k: v[:, s] for k, v in ev.measures.items()})
+            passed &= np.asarray(verdict, bool).reshape(len(passed))
+        ev.passed = passed
+    return ev.passed
 
 
 def fittest_passing(run: Run, ev: Evaluation) -> int | None:
