@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +23,7 @@ import numpy as np
 from emot.run import config as cfg
 from emot.run import generalize, targets
 from emot.run.sweep import cached, key, run_sweep
+from emot.tasks import jumper
 
 HERE = Path(__file__).resolve().parent
 
@@ -45,12 +45,30 @@ def held_out(root: Path, config: cfg.RunConfig) -> dict | None:
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
     results = generalize.evaluate(run, best, points)
+    ms = [{k: np.asarray([v]) for k, v in r["measures"].items()} for r in results]
     out = {"key": key(config), "seed": config.seed, "targets": config.targets,
            "successes": int(sum(bool(r["success"]) for r in results)), "of": len(results),
-           "distance_median": float(np.median([r["measures"]["distance"] for r in results]))}
+           "distance_median": float(np.median([r["measures"]["distance"] for r in results])),
+           # the old notion and the two numbers that tell why a target failed
+           "paper_successes": int(sum(bool(jumper.paper_success(m)[0]) for m in ms)),
+           "within_5": int(sum(r["measures"]["distance"] <= 0.05 for r in results)),
+           "still_median": float(np.median([r["measures"]["still"] for r in results]))}
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(out, indent=1) + "\n")
     return out
+
+
+def _get(h: dict, name: str, spec: str = "") -> str:
+    """A held-out number, or a dash for a verdict cached before it was recorded."""
+    return format(h[name], spec) if name in h else "–"
+
+
+def _interval(values: list[int]) -> str:
+    """Mean held-out successes and a 95 % bootstrap interval of the mean (10,000 draws)."""
+    v = np.asarray(values, np.float64)
+    draws = np.random.default_rng(0).choice(v, (10_000, len(v))).mean(axis=1)
+    lo, hi = np.percentile(draws, [2.5, 97.5])
+    return f"mean {v.mean():.1f} of 20 (95 % interval {lo:.1f}–{hi:.1f})"
 
 
 def main() -> None:
@@ -63,26 +81,30 @@ def main() -> None:
     p.add_argument("--report", action="store_true", help="only report what is cached")
     a = p.parse_args()
     root = a.root.resolve()
-    print("| training targets | seed | trained-on success | held-out successes (of 20) | "
-          "median held-out distance | CPU |\n|---|---|---|---|---|---|")
+    print("| training targets | seed | trained-on success | held-out, animator-grade (of 20) "
+          "| held-out, within 5 % | held-out, old notion | median held-out distance | "
+          "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
     for size in (int(s) for s in a.sizes.split(",")):
         # keep_passing=False: the last generation's fittest, as these runs were made
         configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size, keep_passing=False,
                                gep_population_size=a.population) for s in seeds(a.seeds)]
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))
-        counts = []
+        counts, old = [], []
         for c, s in zip(configs, summaries, strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:
                 continue
             counts.append(h["successes"])
+            old.append(h.get("paper_successes"))
             print(f"| {size or '1 (the fixed target)'} | {c.seed} | {s['final']['success']} | "
-                  f"{h['successes']} | {100 * h['distance_median']:.0f} % | "
-                  f"{s.get('cpu_s', 0) / 60:.1f} min |", flush=True)
-        if counts:
-            print(f"| {size} | all | | mean {statistics.mean(counts):.1f}, "
-                  f"runs with >= 16: {sum(c >= 16 for c in counts)}/{len(counts)} | | |")
+                  f"{h['successes']} | {_get(h, 'within_5')} | {_get(h, 'paper_successes')} | "
+                  f"{100 * h['distance_median']:.0f} % | {_get(h, 'still_median', '.2g')} "
+                  f"rad/s | {s.get('cpu_s', 0) / 60:.1f} min |", flush=True)
+        for name, values in (("animator-grade", counts), ("old notion", old)):
+            if values and None not in values:
+                print(f"| {size} | all | {name}: {_interval(values)}, runs with >= 16: "
+                      f"{sum(v >= 16 for v in values)}/{len(values)} |" + " |" * 6)
 
 
 if __name__ == "__main__":
