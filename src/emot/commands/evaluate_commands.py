@@ -16,6 +16,11 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     help="a target of your own (repeatable); metres, at the site's height")
     ev.add_argument("--no-held-out", action="store_true",
                     help="only the --target ones, not the 20 held-out targets")
+    ev.add_argument("--start-yaw", type=float, metavar="DEG", help="turn each target's start "
+                    "by a yaw drawn within +-DEG degrees (held-out draws, the same for every "
+                    "run; default: the run's own start_yaw)")
+    ev.add_argument("--pose-noise", type=float, metavar="RAD", help="offset each joint's start "
+                    "angle within +-RAD radians (default: the run's own pose_noise)")
     ev.add_argument("--out", type=Path, help="evaluation JSON (default: RUN/evaluation.json; "
                     "a top view .svg is written beside it)")
     ev.add_argument("--force", action="store_true", help="replace an existing --out file")
@@ -40,10 +45,21 @@ def _points(texts: list[str], z: float):
     return np.array(out, np.float64).reshape(-1, 3)
 
 
+def _perturbation(args: argparse.Namespace, config) -> tuple[float, float]:
+    """The held-out starts' half-widths: the flags, else the run's own settings (checked as
+    a config's are)."""
+    from emot.run import config as cfg
+
+    yaw = config.start_yaw if args.start_yaw is None else args.start_yaw
+    noise = config.pose_noise if args.pose_noise is None else args.pose_noise
+    cfg.replace(config, start_yaw=yaw, pose_noise=noise)  # the same one-line errors
+    return yaw, noise
+
+
 def evaluate(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from emot.run import generalize, targets
+    from emot.run import generalize, starts, targets
 
     if args.out is not None and args.out.exists() and not args.force:
         raise EmotError(f"{args.out} exists; give --force to replace it, or another --out")
@@ -55,13 +71,18 @@ def evaluate(args: argparse.Namespace) -> int:
     held = (np.empty((0, 3)) if args.no_held_out else
             targets.held_out(run.character.model, site, run.config.target_radius))
     points = np.concatenate([held, _points(args.target, z)])
-    results = generalize.evaluate(run, best, points)
+    yaw, noise = _perturbation(args, run.config)
+    begin = (starts.held_out(run.character.model, len(points), yaw, noise)
+             if yaw or noise else None)
+    results = generalize.evaluate(run, best, points, begin)
     for i, r in enumerate(results):
         kind = "held-out" if i < len(held) else "yours"
         verdict = {True: "success", False: "no", None: "no success test"}[r["success"]]
         dist = (f", distance {100 * r['measures']['distance']:.1f} %"
                 if "distance" in r["measures"] else "")
-        print(f"{kind} target ({r['target'][0]:.2f}, {r['target'][1]:.2f}): {verdict}{dist}")
+        turned = f", start turned {r['start_yaw']:+.1f}°" if r.get("start_yaw") else ""
+        print(f"{kind} target ({r['target'][0]:.2f}, {r['target'][1]:.2f}){turned}: "
+              f"{verdict}{dist}")
     judged = [r for r in results if r["success"] is not None]
     if judged:
         print(f"successes: {sum(r['success'] for r in judged)}/{len(judged)}")

@@ -42,6 +42,11 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     "on a ring around the character's start: one controller for any goal")
     ev.add_argument("--target-site", help="the site --targets moves (default: target)")
     ev.add_argument("--target-radius", help="the ring, INNER,OUTER metres (default 1,2)")
+    ev.add_argument("--start-yaw", type=float, metavar="DEG", help="start each scenario "
+                    "with the character turned by a yaw drawn (from the seed) within +-DEG "
+                    "degrees: a controller for any heading")
+    ev.add_argument("--pose-noise", type=float, metavar="RAD", help="offset each joint's "
+                    "start angle by a draw within +-RAD radians (at most 1)")
     ev.add_argument("--stop-on-success", action="store_true", help="stop at the first "
                     "generation in which a controller passes the task's success and keep "
                     "the fittest of those (default: evolve every generation)")
@@ -87,6 +92,7 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           cache=False if args.no_cache else None, population=args.population,
                           targets=args.targets, target_site=args.target_site,
                           target_radius=_pair(args.target_radius),
+                          start_yaw=args.start_yaw, pose_noise=args.pose_noise,
                           stop_on_success=True if args.stop_on_success else None,
                           keep_passing=False if args.keep_fittest else None)
 
@@ -138,7 +144,7 @@ def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     """--resume continues the run as configured: a setting beside it would be ignored."""
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
              "task", "no_cache", "force", "targets", "target_site", "target_radius",
-             "stop_on_success", "keep_fittest", "attempts")
+             "start_yaw", "pose_noise", "stop_on_success", "keep_fittest", "attempts")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "

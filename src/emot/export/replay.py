@@ -32,7 +32,8 @@ def simulate(run: Path, scenario: int = 0) -> dict[str, np.ndarray]:
         model = mujoco.MjModel.from_xml_path(str(path))
     except ValueError as exc:
         raise EmotError(f"{path}: {' '.join(str(exc).split())}") from None
-    for name, pos in scenarios(content)[scenario].items():
+    listed = scenarios(content)
+    for name, pos in listed[scenario].items():
         try:
             model.site_pos[model.site(name).id] = pos
         except KeyError:
@@ -48,7 +49,8 @@ def simulate(run: Path, scenario: int = 0) -> dict[str, np.ndarray]:
                         f"{MAX_BYTES / 2**30:g} GiB")
     return plain_loop(model, ctl.control, steps,
                       ("qpos", "qvel", "xpos", "xquat", "sensordata"),
-                      int(content.get("frame_every", 1)), int(content["control_interval"]))
+                      int(content.get("frame_every", 1)), int(content["control_interval"]),
+                      start_qpos(content, scenario, model.nq))
 
 
 def scenarios(content: dict) -> list[dict[str, list[float]]]:
@@ -69,6 +71,21 @@ def scenarios(content: dict) -> list[dict[str, list[float]]]:
                             "z]}} objects")
         out.append(moved)
     return out
+
+
+def start_qpos(content: dict, scenario: int, nq: int) -> np.ndarray | None:
+    """The start qpos best.json lists for a scenario with a perturbed start (None: the
+    model's own, after mj_resetData)."""
+    listed = content["fitness"].get("scenarios") if isinstance(content.get("fitness"),
+                                                               dict) else None
+    if not listed or "start_qpos" not in listed[scenario]:
+        return None
+    qpos = listed[scenario]["start_qpos"]
+    if (not isinstance(qpos, list) or len(qpos) != nq or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in qpos)):
+        raise EmotError(f"best.json: scenario {scenario}'s start_qpos must be {nq} numbers "
+                        "(the model's qpos)")
+    return np.array(qpos, np.float64)
 
 
 @dataclass(frozen=True)

@@ -66,6 +66,9 @@ def player_data(run: Path, best: dict[str, Any], fps: float) -> dict[str, Any]:
 def _scenario_label(k: int, info: dict[str, Any]) -> str:
     moved = ", ".join(f"{name} at ({', '.join(f'{v:g}' for v in pos[:2])})"
                       for name, pos in info.get("site_pos", {}).items()) or "as in the model"
+    if info.get("start_qpos"):  # a perturbed start (emot.run.starts)
+        moved += f", start turned {info.get('start_yaw', 0):+.0f}°"
+        moved += ", joints offset" if info.get("joint_offsets") else ""
     verdict = {True: " · success", False: " · not a success"}.get(info.get("success"), "")
     return f"scenario {k}: {moved}{verdict}"
 

@@ -28,7 +28,9 @@ MAX_TARGETS = 1000  # each target is one more simulation per individual
 # they existed: a run's identity (emot.run.sweep.key) counts one only when it differs, so
 # results cached before it existed are still found (and a new default is a new identity)
 ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0],
-               "stop_on_success": False, "keep_passing": False}
+               "stop_on_success": False, "keep_passing": False, "start_yaw": 0.0,
+               "pose_noise": 0.0}
+MAX_POSE_NOISE = 1.0  # radians: a "small start-pose noise", not a new pose
 
 
 @dataclass(frozen=True)
@@ -64,6 +66,11 @@ class RunConfig:
     targets: int = 0
     target_site: str = "target"
     target_radius: tuple[float, float] = (1.0, 2.0)
+    # #15's second axis (emot.run.starts): each scenario starts with the root body turned by
+    # a yaw drawn uniformly within +-start_yaw degrees and each 1-DOF joint moved by an
+    # offset within +-pose_noise radians, drawn from the seed (0: the model's start pose)
+    start_yaw: float = 0.0
+    pose_noise: float = 0.0
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
@@ -84,6 +91,10 @@ class RunConfig:
             raise EmotError(f"target_radius must be [inner, outer] metres, 0 <= inner <= "
                             f"outer, not {str(ring)[:40]}")
         object.__setattr__(self, "target_radius", tuple(float(v) for v in ring))
+        for name in ("start_yaw", "pose_noise"):  # 30 and 30.0: one setting, one run key
+            value = getattr(self, name)
+            if isinstance(value, int) and not isinstance(value, bool):
+                object.__setattr__(self, name, float(value))
         check(self)
 
 
@@ -102,7 +113,8 @@ def check(c: RunConfig) -> None:
         value = getattr(c, name)
         if not isinstance(value, int) or isinstance(value, bool):
             raise EmotError(f"{name} must be a whole number, not {value!r}")
-    for name in ("duration", "function_probability", "stop_fitness"):
+    for name in ("duration", "function_probability", "stop_fitness", "start_yaw",
+                 "pose_noise"):
         value = getattr(c, name)
         if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(
                 value):
@@ -120,6 +132,12 @@ def check(c: RunConfig) -> None:
     if not 0 <= c.targets <= MAX_TARGETS:
         raise EmotError(f"targets must be 0 (the task's scenarios) to {MAX_TARGETS}, not "
                         f"{c.targets}")
+    if not 0.0 <= c.start_yaw <= 180.0:
+        raise EmotError(f"start_yaw must be 0 to 180 degrees (the half-width of the turns "
+                        f"drawn), not {c.start_yaw}")
+    if not 0.0 <= c.pose_noise <= MAX_POSE_NOISE:
+        raise EmotError(f"pose_noise must be 0 to {MAX_POSE_NOISE} radians (the half-width of "
+                        f"the joint offsets drawn), not {c.pose_noise}")
     if c.constants < 0:
         raise EmotError(f"constants must be >= 0, not {c.constants}")
     if not 0.0 <= c.function_probability <= 1.0:

@@ -21,7 +21,7 @@ from emot.gep.genome import GenomeSpec, Population, validate
 from emot.gep.karva import compile_population
 from emot.packaged import PACKAGED
 from emot.run import config as cfg
-from emot.run import runner, targets
+from emot.run import runner, starts, targets
 from emot.run.measure import measure_programs, simulate
 from emot.sim.rollout import Trace
 
@@ -55,22 +55,30 @@ def load(folder: Path, trust_task: bool = False) -> tuple[runner.Run, Population
     return run, best_individual(run.engine.spec, controller.read(folder / "best.json"))
 
 
-def _on(run: runner.Run, points: np.ndarray) -> runner.Run:
-    task = dataclasses.replace(run.task, scenarios=targets.scenarios(points,
-                                                                     run.config.target_site))
-    return dataclasses.replace(run, task=task)
+Starts = list[tuple[float, dict[str, float]]]  # per target: (yaw degrees, joint offsets)
 
 
-def motions(run: runner.Run, best: Population, points: np.ndarray) -> Trace:
-    """The best's motion on each target, with the fields trajectory.npz holds."""
-    moved = _on(run, points)
+def _on(run: runner.Run, points: np.ndarray, begin: Starts | None = None) -> runner.Run:
+    scenarios = targets.scenarios(points, run.config.target_site)
+    if begin is not None:
+        scenarios = starts.perturb(scenarios, begin)
+    return dataclasses.replace(run, task=dataclasses.replace(run.task, scenarios=scenarios))
+
+
+def motions(run: runner.Run, best: Population, points: np.ndarray,
+            begin: Starts | None = None) -> Trace:
+    """The best's motion on each target (from each start of `begin`, if given), with the
+    fields trajectory.npz holds."""
+    moved = _on(run, points, begin)
     return simulate(moved.character, moved.task, compile_population(run.engine.spec, best),
                     run.sim, fields=runner.TRAJECTORY_FIELDS)
 
 
-def evaluate(run: runner.Run, best: Population, points: np.ndarray) -> list[dict[str, Any]]:
-    """Per target: where it is, the task's measures and its success (None: no test)."""
-    moved = _on(run, points)
+def evaluate(run: runner.Run, best: Population, points: np.ndarray,
+             begin: Starts | None = None) -> list[dict[str, Any]]:
+    """Per target: where it is, its start (with `begin`: one perturbation per target), the
+    task's measures and its success (None: no test)."""
+    moved = _on(run, points, begin)
     programs = compile_population(run.engine.spec, best)
     measures, status, _ = measure_programs(moved.character, moved.task, programs, run.sim,
                                            run.config.generations)
@@ -79,9 +87,18 @@ def evaluate(run: runner.Run, best: Population, points: np.ndarray) -> list[dict
         one = {k: np.asarray(v[i:i + 1]) for k, v in measures.items()}
         ok = None if run.task.success is None else bool(np.all(run.task.success(one)))
         ok = None if ok is None else bool(ok and status[i] == 0)  # a failed simulation: no
-        out.append({"target": [float(v) for v in p], "success": ok,
+        scenario = moved.task.scenarios[i]
+        yaw, offsets = starts.of(scenario)
+        start = ({"start_yaw": yaw, "joint_offsets": offsets}
+                 if starts.is_perturbed(scenario) else {})
+        out.append({"target": [float(v) for v in p], **start, "success": ok,
                     "measures": {k: float(v[0]) for k, v in one.items()}})
     return out
+
+
+def training_starts(run: runner.Run) -> Starts:
+    """The start perturbation of each scenario the run was evolved in."""
+    return [starts.of(s) for s in run.task.scenarios]
 
 
 def training_points(run: runner.Run) -> np.ndarray:

@@ -12,7 +12,7 @@ import numpy as np
 
 from emot.errors import UserTaskError
 from emot.gep.karva import Programs
-from emot.run import program_loop
+from emot.run import program_loop, starts
 from emot.sim.model import Character
 from emot.sim.rollout import Recording, Trace
 from emot.tasks.base import Task, TaskTrace, check_measures
@@ -47,14 +47,20 @@ def simulate(character: Character, task: Task, programs: Programs, sim: Simulati
         base = np.array(character.model.site(name).pos)
         pos = np.array([s.site_pos.get(name, base) for s in task.scenarios], np.float64)
         sites[name] = np.tile(pos, (programs.shape[0], 1))  # one row per simulation
+    qpos = None
+    if any(starts.is_perturbed(s) for s in task.scenarios):
+        per = np.array([starts.start_qpos(character.model, s) for s in task.scenarios])
+        qpos = np.tile(per, (programs.shape[0], 1))
 
     def setup(batch, rows: np.ndarray) -> None:
         for name, pos in sites.items():
             batch.site(name).pos = pos[rows]
+        if qpos is not None:
+            batch.bind("qpos")[:] = qpos[rows]
 
     recording = Recording(tuple(fields or task.record), sim.frame_every)
     args = (character, batch_programs, sim.n_steps, recording, sim.control_interval,
-            sim.threads or None, setup if sites else None)
+            sim.threads or None, setup if sites or qpos is not None else None)
     if sim.native:
         return program_loop.rollout_programs(*args)
     return program_loop.rollout_python(*args)

@@ -32,13 +32,13 @@ from emot.export.trajectory import trajectory_name
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, validate
-from emot.run import checkpoint, targets, trust
+from emot.run import checkpoint, starts, targets, trust
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
 from emot.run.phenotypes import Evaluation, Evaluator
 from emot.sim.model import Character, character_path, from_xml, load
 from emot.sim.rollout import Trace
-from emot.tasks.base import Context, Task
+from emot.tasks.base import Context, Scenario, Task
 from emot.tasks.loader import PACKAGED, load_task
 
 Hook = Callable[[dict[str, Any]], None]
@@ -108,6 +108,10 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
         points = targets.training(character.model, config.seed, config.targets,
                                   config.target_site, config.target_radius)
         task = dataclasses.replace(task, scenarios=targets.scenarios(points, config.target_site))
+    if config.start_yaw or config.pose_noise:  # #15's second axis: perturbed starts
+        drawn = starts.training(character.model, config.seed, len(task.scenarios),
+                                config.start_yaw, config.pose_noise)
+        task = dataclasses.replace(task, scenarios=starts.perturb(task.scenarios, drawn))
     if new_run:
         _note_integrator(character.model)
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,
@@ -527,9 +531,20 @@ def _per_scenario(run: Run, ev: Evaluation, i: int) -> list[dict[str, Any]]:
         success = (None if run.task.success is None else
                    bool(np.all(run.task.success(measures))))
         out.append({"site_pos": {k: list(v) for k, v in scenario.site_pos.items()},
+                    **_start(run, scenario),
                     "measures": {k: float(v) for k, v in measures.items()},
                     "success": success})
     return out
+
+
+def _start(run: Run, scenario: Scenario) -> dict[str, Any]:
+    """A perturbed start as best.json lists it: the drawn turn and offsets, and the start
+    qpos a plain MuJoCo replay sets (emot.run.starts)."""
+    if not starts.is_perturbed(scenario):
+        return {}
+    yaw, offsets = starts.of(scenario)
+    return {"start_yaw": yaw, "joint_offsets": offsets,
+            "start_qpos": starts.start_qpos(run.character.model, scenario).tolist()}
 
 
 def fitness_block(run: Run, ev: Evaluation, index: int, trace: Trace) -> dict[str, Any]:
@@ -549,7 +564,7 @@ def fitness_block(run: Run, ev: Evaluation, index: int, trace: Trace) -> dict[st
                "measures": measures,
                "success": success,
                "quality": judge_motion(run, trace)}
-    if len(per) > 1 or per[0]["site_pos"]:  # what replay needs to simulate each one
+    if len(per) > 1 or per[0]["site_pos"] or "start_qpos" in per[0]:  # what replay needs
         fitness["scenarios"] = per
     return fitness
 

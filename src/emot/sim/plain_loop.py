@@ -21,11 +21,14 @@ ScalarPolicy = Callable[[np.ndarray], np.ndarray]  # inputs [C] -> outputs [nu]
 
 def plain_loop(model: mujoco.MjModel, control: Control, n_steps: int,
                fields: tuple[str, ...] = ("qpos",), every: int = 1,
-               control_interval: int = 1) -> dict[str, np.ndarray]:
+               control_interval: int = 1, start_qpos: np.ndarray | None = None
+               ) -> dict[str, np.ndarray]:
     """Frames `[F, ...]` of `fields` and their `time`, one every `every` physics steps
-    (frame 0 is the start state)."""
+    (frame 0 is the start state: the model's, or `start_qpos` after the reset)."""
     data = mujoco.MjData(model)
     mujoco.mj_resetData(model, data)
+    if start_qpos is not None:
+        data.qpos[:] = start_qpos
     mujoco.mj_forward(model, data)
     frames = {f: [np.copy(getattr(data, f))] for f in fields}
     times = [data.time]
