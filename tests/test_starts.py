@@ -144,6 +144,22 @@ def test_evaluate_perturbs_the_held_out_starts(run, tmp_path, model):
     assert code == 2 and "pose_noise must be 0 to 1.0 radians" in err
 
 
+def test_evaluate_judges_one_target_from_many_starts(run, tmp_path, model):
+    out = tmp_path / "starts.json"
+    code, _, err = emot("evaluate", run, "--no-held-out", "--target", "1.6,0",
+                             "--starts", "3", "--start-yaw", "30", "--pose-noise", "0.1",
+                             "--out", out)
+    assert code == 0, err
+    result = json.loads(out.read_text())["targets"]
+    assert [r["target"][:2] for r in result] == [[1.6, 0.0]] * 3
+    assert [(r["start_yaw"], r["joint_offsets"]) for r in result] == starts.held_out(
+        model, 3, 30.0, 0.1)
+    assert len({r["measures"]["distance"] for r in result}) == 3  # three motions
+    code, _, err = emot("evaluate", run, "--no-held-out", "--target", "1.6,0", "--starts",
+                        "3", "--start-yaw", "0", "--pose-noise", "0")
+    assert code == 2 and "--starts N needs --start-yaw or --pose-noise" in err
+
+
 def test_evolve_takes_the_flags(tmp_path):
     out = tmp_path / "run"
     code, _, err = emot("evolve", "jumper", "--generations", "1", "--population", "6",

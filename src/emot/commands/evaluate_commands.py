@@ -21,6 +21,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     "run; default: the run's own start_yaw)")
     ev.add_argument("--pose-noise", type=float, metavar="RAD", help="offset each joint's start "
                     "angle within +-RAD radians (default: the run's own pose_noise)")
+    ev.add_argument("--starts", type=int, default=1, metavar="N", help="judge every target "
+                    "from N perturbed starts (held-out draws; needs a start yaw or pose noise)")
     ev.add_argument("--out", type=Path, help="evaluation JSON (default: RUN/evaluation.json; "
                     "a top view .svg is written beside it)")
     ev.add_argument("--force", action="store_true", help="replace an existing --out file")
@@ -43,6 +45,9 @@ def _points(texts: list[str], z: float):
             raise EmotError(f"--target {text!r}: both coordinates must be finite")
         out.append((x, y, z))
     return np.array(out, np.float64).reshape(-1, 3)
+
+
+MAX_STARTS = 1000
 
 
 def _perturbation(args: argparse.Namespace, config) -> tuple[float, float]:
@@ -70,13 +75,20 @@ def evaluate(args: argparse.Namespace) -> int:
     start, z = targets.centre(run.character.model, site)
     held = (np.empty((0, 3)) if args.no_held_out else
             targets.held_out(run.character.model, site, run.config.target_radius))
-    points = np.concatenate([held, _points(args.target, z)])
     yaw, noise = _perturbation(args, run.config)
+    if not 1 <= args.starts <= MAX_STARTS:
+        raise EmotError(f"--starts must be 1 to {MAX_STARTS}, not {args.starts}")
+    if args.starts > 1 and not (yaw or noise):
+        raise EmotError("--starts N needs --start-yaw or --pose-noise (or a run evolved with "
+                        "them): N unperturbed starts are N copies of one motion")
+    # each target args.starts times in a row, each time from its own held-out start
+    points = np.repeat(np.concatenate([held, _points(args.target, z)]), args.starts, axis=0)
     begin = (starts.held_out(run.character.model, len(points), yaw, noise)
              if yaw or noise else None)
     results = generalize.evaluate(run, best, points, begin)
+    n_held = len(held) * args.starts
     for i, r in enumerate(results):
-        kind = "held-out" if i < len(held) else "yours"
+        kind = "held-out" if i < n_held else "yours"
         verdict = {True: "success", False: "no", None: "no success test"}[r["success"]]
         dist = (f", distance {100 * r['measures']['distance']:.1f} %"
                 if "distance" in r["measures"] else "")
@@ -87,6 +99,6 @@ def evaluate(args: argparse.Namespace) -> int:
     if judged:
         print(f"successes: {sum(r['success'] for r in judged)}/{len(judged)}")
     paths = generalize.write(args.run, results, generalize.training_points(run),
-                             np.array([*start, z]), len(held), args.out)
+                             np.array([*start, z]), n_held, args.out)
     print("wrote " + ", ".join(str(p) for p in paths))
     return 0
