@@ -85,8 +85,9 @@ def main() -> None:
           "| held-out, within 5 % | held-out, old notion | median held-out distance | "
           "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
     for size in (int(s) for s in a.sizes.split(",")):
-        # keep_passing=False: the last generation's fittest, as these runs were made
-        configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size, keep_passing=False,
+        # the defaults' delivered controller (keep_passing: the fittest that passed every
+        # training target, if one did), as `emot evolve jumper --targets N` gives it
+        configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size,
                                gep_population_size=a.population) for s in seeds(a.seeds)]
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))
