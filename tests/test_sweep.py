@@ -24,6 +24,18 @@ def test_key_is_the_result_not_how_it_is_computed() -> None:
     assert key(TINY) != key(cfg.replace(TINY, gep_mutation=0.02))
 
 
+def test_another_mujoco_is_another_result(monkeypatch) -> None:
+    """Other physics: the cached runs (all made with CACHED_MUJOCO) are not reused."""
+    import mujoco
+
+    from emot.run import sweep
+
+    assert mujoco.__version__ == sweep.CACHED_MUJOCO  # pyproject pins it
+    same = key(TINY)
+    monkeypatch.setattr(mujoco, "__version__", "4.1.0")
+    assert key(TINY) != same
+
+
 def test_a_setting_added_later_keeps_the_runs_cached_before_it(tmp_path: Path) -> None:
     """keep_passing came after runs were cached: its value from before (false) is the
     identity those runs have, and a run folder's config.toml without it reads as false."""

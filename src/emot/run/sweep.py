@@ -21,6 +21,7 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
+import mujoco
 import tomli_w
 
 import emot.tasks as tasks_package
@@ -32,13 +33,17 @@ from emot.sim.model import load
 from emot.tasks.loader import PACKAGED, load_task
 
 SUMMARY_FORMAT = "emot-sweep-run/1"
+# the MuJoCo every cached run was made with: a run's key counts the version only when it
+# differs, so those results are still found and another version's are run anew
+CACHED_MUJOCO = "4.0.1"
 Done = Callable[[int, dict[str, Any]], None]
 
 
 def key(config: cfg.RunConfig) -> str:
     """Identity of a run's result: its config but how it is computed (threads, cache), the
-    character's model text and the task's code, so editing either runs it again. A run
-    that stops on success keeps what it stops on either way: keep_passing changes nothing."""
+    character's model text, the task's code and MuJoCo's version (when not CACHED_MUJOCO),
+    so changing any of them runs it again. A run that stops on success keeps what it stops
+    on either way: keep_passing changes nothing."""
     if config.stop_on_success:
         config = cfg.replace(config, keep_passing=False)
     same = cfg.to_dict(cfg.replace(config, threads=0, cache=True))
@@ -50,6 +55,8 @@ def key(config: cfg.RunConfig) -> str:
     h.update(load(config.character or task.character, task.senses).xml.encode())
     for source in _task_sources(config.task):
         h.update(source.read_bytes())
+    if mujoco.__version__ != CACHED_MUJOCO:  # other physics, other results
+        h.update(f"mujoco {mujoco.__version__}".encode())
     return h.hexdigest()[:16]
 
 
