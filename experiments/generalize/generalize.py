@@ -16,12 +16,14 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
+from emot.gep.genome import Population
 from emot.run import config as cfg
-from emot.run import generalize, targets
+from emot.run import generalize, runner, targets
 from emot.run.sweep import cached, key, run_sweep
 from emot.tasks import jumper
 
@@ -33,15 +35,30 @@ def seeds(text: str) -> list[int]:
     return list(range(int(lo), int(hi or lo) + 1))
 
 
-def held_out(root: Path, config: cfg.RunConfig) -> dict | None:
-    """The best's verdict on the 20 held-out targets (cached in heldout/KEY.json)."""
-    path = root / "heldout" / f"{key(config)}.json"
+def cached_verdict(path: Path, folder: Path,
+                   judge: Callable[[runner.Run, Population], dict]) -> dict | None:
+    """The verdict cached at `path`, else `judge` of the run in `folder` (its best), cached
+    there; None when neither is here (the run folders are not committed)."""
     if path.exists():
         return json.loads(path.read_text())
-    folder = root / "runs" / key(config)
     if not (folder / "best.json").exists():
         return None
-    run, best = generalize.load(folder)
+    out = judge(*generalize.load(folder))
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(out, indent=1) + "\n")
+    return out
+
+
+def held_out(root: Path, config: cfg.RunConfig) -> dict | None:
+    """The best's verdict on the 20 held-out targets (cached in heldout/KEY.json)."""
+    def judge(run: runner.Run, best: Population) -> dict:
+        return _held_out(config, run, best)
+
+    return cached_verdict(root / "heldout" / f"{key(config)}.json",
+                          root / "runs" / key(config), judge)
+
+
+def _held_out(config: cfg.RunConfig, run: runner.Run, best: Population) -> dict:
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
     results = generalize.evaluate(run, best, points)
@@ -53,8 +70,6 @@ def held_out(root: Path, config: cfg.RunConfig) -> dict | None:
            "paper_successes": int(sum(bool(jumper.paper_success(m)[0]) for m in ms)),
            "within_5": int(sum(r["measures"]["distance"] <= 0.05 for r in results)),
            "still_median": float(np.median([r["measures"]["still"] for r in results]))}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(out, indent=1) + "\n")
     return out
 
 

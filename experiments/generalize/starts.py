@@ -14,13 +14,14 @@ Verdicts are cached in starts/KEY-LEVEL.json beside the runs' results.
 from __future__ import annotations
 
 import argparse
-import json
 from pathlib import Path
 
+import generalize as driver  # this folder's driver: its runs and its verdict cache
 import numpy as np
 
+from emot.gep.genome import Population
 from emot.run import config as cfg
-from emot.run import generalize, starts
+from emot.run import generalize, runner, starts
 from emot.run.sweep import cached, key
 
 HERE = Path(__file__).resolve().parent
@@ -35,29 +36,27 @@ def seeds(text: str) -> list[int]:
     return list(range(int(lo), int(hi or lo) + 1))
 
 
+def _path(root: Path, config: cfg.RunConfig, yaw: float, noise: float) -> Path:
+    return root / "starts" / f"{key(config)}-yaw{yaw:g}-noise{noise:g}.json"
+
+
 def verdict(root: Path, config: cfg.RunConfig, yaw: float, noise: float) -> dict | None:
     """Successes of the run's best at its own targets from N_STARTS held-out starts each
     (cached; None: the run folder is not here)."""
-    name = f"{key(config)}-yaw{yaw:g}-noise{noise:g}"
-    path = root / "starts" / f"{name}.json"
-    if path.exists():
-        return json.loads(path.read_text())
-    folder = root / "runs" / key(config)
-    if not (folder / "best.json").exists():
-        return None
-    run, best = generalize.load(folder)
-    own = generalize.training_points(run)  # the packaged task's: where the model puts it
-    points = np.repeat(own, N_STARTS if yaw or noise else 1, axis=0)
-    begin = starts.held_out(run.character.model, len(points), yaw, noise) if yaw or noise \
-        else None
-    results = generalize.evaluate(run, best, points, begin)
-    out = {"key": key(config), "seed": config.seed, "targets": config.targets, "yaw": yaw,
-           "noise": noise, "successes": int(sum(bool(r["success"]) for r in results)),
-           "of": len(results),
-           "within_5": int(sum(r["measures"]["distance"] <= 0.05 for r in results))}
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(out, indent=1) + "\n")
-    return out
+    def judge(run: runner.Run, best: Population) -> dict:
+        own = generalize.training_points(run)  # the packaged task's: where the model puts it
+        points = np.repeat(own, N_STARTS if yaw or noise else 1, axis=0)
+        begin = (starts.held_out(run.character.model, len(points), yaw, noise)
+                 if yaw or noise else None)
+        results = generalize.evaluate(run, best, points, begin)
+        return {"key": key(config), "seed": config.seed, "targets": config.targets,
+                "yaw": yaw, "noise": noise,
+                "successes": int(sum(bool(r["success"]) for r in results)),
+                "of": len(results),
+                "within_5": int(sum(r["measures"]["distance"] <= 0.05 for r in results))}
+
+    return driver.cached_verdict(_path(root, config, yaw, noise),
+                                 root / "runs" / key(config), judge)
 
 
 def main() -> None:
@@ -81,17 +80,13 @@ def main() -> None:
                 continue
             cells = []
             for i, (yaw, noise) in enumerate(LEVELS):
-                v = None if a.report and not _cached(root, config, yaw, noise) else verdict(
+                v = None if a.report and not _path(root, config, yaw, noise).exists() else verdict(
                     root, config, yaw, noise)
                 cells.append("–" if v is None else
                              f"{v['successes']}/{v['of']} ({v['within_5']})")
                 totals[i] += 0 if v is None else v["successes"]
             print(f"| {s} | " + " | ".join(cells) + " |", flush=True)
         print("| all | " + " | ".join(str(t) for t in totals) + " |")
-
-
-def _cached(root: Path, config: cfg.RunConfig, yaw: float, noise: float) -> bool:
-    return (root / "starts" / f"{key(config)}-yaw{yaw:g}-noise{noise:g}.json").exists()
 
 
 if __name__ == "__main__":

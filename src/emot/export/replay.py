@@ -53,11 +53,16 @@ def simulate(run: Path, scenario: int = 0) -> dict[str, np.ndarray]:
                       start_qpos(content, scenario, model.nq))
 
 
+def _listed(content: dict) -> list | None:
+    """best.json's fitness.scenarios (None: one scenario, as the model is)."""
+    fitness = content.get("fitness")
+    return fitness.get("scenarios") if isinstance(fitness, dict) else None
+
+
 def scenarios(content: dict) -> list[dict[str, list[float]]]:
     """The site positions of each scenario the controller was evolved in ([{}]: one, as
     the model is)."""
-    listed = content["fitness"].get("scenarios") if isinstance(content.get("fitness"),
-                                                               dict) else None
+    listed = _listed(content)
     if not listed:
         return [{}]
     out = []
@@ -76,8 +81,7 @@ def scenarios(content: dict) -> list[dict[str, list[float]]]:
 def start_qpos(content: dict, scenario: int, nq: int) -> np.ndarray | None:
     """The start qpos best.json lists for a scenario with a perturbed start (None: the
     model's own, after mj_resetData)."""
-    listed = content["fitness"].get("scenarios") if isinstance(content.get("fitness"),
-                                                               dict) else None
+    listed = _listed(content)
     if not listed or "start_qpos" not in listed[scenario]:
         return None
     qpos = listed[scenario]["start_qpos"]
