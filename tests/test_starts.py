@@ -79,6 +79,9 @@ def test_a_start_yaw_needs_a_free_root():
     ("start_yaw = -1", "start_yaw must be 0 to 180 degrees"),
     ("pose_noise = 2.0", "pose_noise must be 0 to 1.0 radians"),
     ('pose_noise = "a lot"', "pose_noise must be a finite number"),
+    ("starts = 0", "starts must be 1 to 1000"),
+    ("starts = 4", "starts = 4 needs start_yaw or pose_noise"),
+    ("starts = 2.5", "starts must be a whole number"),
 ])
 def test_bad_perturbation_settings_are_one_line(text, message):
     with pytest.raises(EmotError, match=message):
@@ -107,6 +110,29 @@ def test_a_run_starts_each_scenario_as_drawn(run, model):
         with np.load(run / ("trajectory.npz" if k == 0 else f"trajectory-s{k}.npz")) as t:
             assert np.array_equal(t["qpos"][0], s["start_qpos"])  # frame 0: the start
             assert yaw_of(t["qpos"][0][root + 3:root + 7]) == pytest.approx(s["start_yaw"])
+
+
+def test_each_target_is_trained_from_its_own_starts(tmp_path, model):
+    config = cfg.RunConfig(seed=7, targets=2, starts=3, start_yaw=30.0, pose_noise=0.1)
+    built = runner.build(tmp_path / "run", config).task.scenarios
+    assert len(built) == 6
+    trained = cfg.replace(config, starts=1)  # the same targets, one start each
+    points = [s.site_pos["target"] for s in runner.build(tmp_path / "b", trained).task.scenarios]
+    assert [s.site_pos["target"] for s in built] == [p for p in points for _ in range(3)]
+    assert [starts.of(s) for s in built] == starts.training(model, 7, 6, 30.0, 0.1)
+    assert len({starts.of(s)[0] for s in built}) == 6  # six draws, not one per target
+
+
+def test_a_run_from_before_starts_existed_is_one_start_per_scenario(tmp_path):
+    from emot.run.sweep import key
+
+    plain = cfg.RunConfig(seed=3, start_yaw=5.0)
+    assert key(cfg.replace(plain, starts=2)) != key(plain)
+    old = "".join(line + "\n" for line in cfg.dumps(plain).splitlines()
+                  if not line.startswith("starts"))
+    assert "starts" in cfg.dumps(plain) and "starts =" not in old
+    (tmp_path / "config.toml").write_text(old)
+    assert cfg.load_run(tmp_path) == plain
 
 
 def test_the_portable_replay_starts_where_the_run_did(run):
@@ -170,6 +196,8 @@ def test_evolve_takes_the_flags(tmp_path):
     assert loaded.start_yaw == 15.0 and loaded.pose_noise == 0.0
     code, _, err = emot("evolve", "jumper", "--start-yaw", "720", "--out", tmp_path / "b")
     assert code == 2 and "start_yaw must be 0 to 180 degrees" in err
+    code, _, err = emot("evolve", "jumper", "--starts", "3", "--out", tmp_path / "c")
+    assert code == 2 and "needs start_yaw or pose_noise" in err
 
 
 def test_the_report_names_each_scenarios_start(run):

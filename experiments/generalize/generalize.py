@@ -6,11 +6,12 @@ evolve with the paper's parameters (Table 2) and judge the best on the 20 held-o
 (animator-grade). `--sizes 0` is the single fixed target of the packaged task (the baseline).
 
     .venv/bin/python experiments/generalize/generalize.py [--sizes 0,1,4,8,16] [--seeds 1-10]
-        [--population N] [--start-yaw DEG] [--pose-noise RAD] [--workers 2] [--report]
+        [--population N] [--start-yaw DEG] [--pose-noise RAD] [--starts N] [--workers 2]
+        [--report]
 
-`--start-yaw` / `--pose-noise` train from perturbed starts too (one draw per training
-scenario, `emot evolve --start-yaw --pose-noise`); the held-out targets are judged from the
-unperturbed start, as for every other row.
+`--start-yaw` / `--pose-noise` train from perturbed starts too (`--starts N` draws per
+training target, `emot evolve --start-yaw --pose-noise --starts`); the held-out targets are
+judged from the unperturbed start, as for every other row.
 
 Runs are cached by emot.run.sweep (results/KEY.json committed, runs/KEY/ ignored); the
 held-out verdicts are cached beside them (heldout/KEY.json).
@@ -99,6 +100,7 @@ def main() -> None:
                    "within +-DEG degrees")
     p.add_argument("--pose-noise", type=float, default=0.0, help="train from start poses "
                    "offset within +-RAD per joint")
+    p.add_argument("--starts", type=int, default=1, help="perturbed starts per target")
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")
@@ -112,7 +114,8 @@ def main() -> None:
         # training target, if one did), as `emot evolve jumper --targets N` gives it
         configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size,
                                gep_population_size=a.population, start_yaw=a.start_yaw,
-                               pose_noise=a.pose_noise) for s in seeds(a.seeds)]
+                               pose_noise=a.pose_noise, starts=a.starts)
+                   for s in seeds(a.seeds)]
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))
         counts, old = [], []

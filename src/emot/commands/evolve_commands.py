@@ -47,6 +47,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                     "degrees: a controller for any heading")
     ev.add_argument("--pose-noise", type=float, metavar="RAD", help="offset each joint's "
                     "start angle by a draw within +-RAD radians (at most 1)")
+    ev.add_argument("--starts", type=int, metavar="N", help="with --start-yaw / "
+                    "--pose-noise: train each scenario from N perturbed starts, each its "
+                    "own draw (default 1)")
     ev.add_argument("--stop-on-success", action="store_true", help="stop at the first "
                     "generation in which a controller passes the task's success and keep "
                     "the fittest of those (default: evolve every generation)")
@@ -93,6 +96,7 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           targets=args.targets, target_site=args.target_site,
                           target_radius=_pair(args.target_radius),
                           start_yaw=args.start_yaw, pose_noise=args.pose_noise,
+                          starts=args.starts,
                           stop_on_success=True if args.stop_on_success else None,
                           keep_passing=False if args.keep_fittest else None)
 

@@ -29,7 +29,7 @@ MAX_TARGETS = 1000  # each target is one more simulation per individual
 # results cached before it existed are still found (and a new default is a new identity)
 ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0],
                "stop_on_success": False, "keep_passing": False, "start_yaw": 0.0,
-               "pose_noise": 0.0}
+               "pose_noise": 0.0, "starts": 1}
 MAX_POSE_NOISE = 1.0  # radians: a "small start-pose noise", not a new pose
 
 
@@ -71,6 +71,9 @@ class RunConfig:
     # offset within +-pose_noise radians, drawn from the seed (0: the model's start pose)
     start_yaw: float = 0.0
     pose_noise: float = 0.0
+    # each scenario is trained from this many perturbed starts (each its own draw): a
+    # controller for a spread of starts, not for one
+    starts: int = 1
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
@@ -109,7 +112,7 @@ def check(c: RunConfig) -> None:
         if not isinstance(getattr(c, name), bool):
             raise EmotError(f"{name} must be true or false, not {getattr(c, name)!r}")
     for name in ("seed", "generations", "head", "constants", "frame_every", "control_interval",
-                 "threads", "targets"):
+                 "threads", "targets", "starts"):
         value = getattr(c, name)
         if not isinstance(value, int) or isinstance(value, bool):
             raise EmotError(f"{name} must be a whole number, not {value!r}")
@@ -132,6 +135,12 @@ def check(c: RunConfig) -> None:
     if not 0 <= c.targets <= MAX_TARGETS:
         raise EmotError(f"targets must be 0 (the task's scenarios) to {MAX_TARGETS}, not "
                         f"{c.targets}")
+    if not 1 <= c.starts <= MAX_TARGETS:
+        raise EmotError(f"starts must be 1 to {MAX_TARGETS} (perturbed starts per scenario), "
+                        f"not {c.starts}")
+    if c.starts > 1 and not (c.start_yaw or c.pose_noise):
+        raise EmotError(f"starts = {c.starts} needs start_yaw or pose_noise (--start-yaw, "
+                        "--pose-noise): unperturbed starts are all the same start")
     if not 0.0 <= c.start_yaw <= 180.0:
         raise EmotError(f"start_yaw must be 0 to 180 degrees (the half-width of the turns "
                         f"drawn), not {c.start_yaw}")

@@ -109,9 +109,10 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
                                   config.target_site, config.target_radius)
         task = dataclasses.replace(task, scenarios=targets.scenarios(points, config.target_site))
     if config.start_yaw or config.pose_noise:  # #15's second axis: perturbed starts
-        drawn = starts.training(character.model, config.seed, len(task.scenarios),
-                                config.start_yaw, config.pose_noise)
-        task = dataclasses.replace(task, scenarios=starts.perturb(task.scenarios, drawn))
+        each = tuple(s for s in task.scenarios for _ in range(config.starts))
+        drawn = starts.training(character.model, config.seed, len(each), config.start_yaw,
+                                config.pose_noise)
+        task = dataclasses.replace(task, scenarios=starts.perturb(each, drawn))
     if new_run:
         _note_integrator(character.model)
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,
