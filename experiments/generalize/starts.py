@@ -4,9 +4,11 @@ Each run's delivered controller, judged at the targets it was evolved for, from 
 perturbed starts per level (emot.run.starts: the root turned by a yaw drawn within +-DEG,
 each joint's start angle offset within +-RAD), with the packaged task's success
 (animator-grade). The runs are those of generalize.py (`--sizes 0`: the packaged task's one
-fixed target; `--sizes 4`: four training targets), so run that first.
+fixed target; `--sizes 4`: four training targets; `--start-yaw DEG --pose-noise RAD
+--starts N`: the runs generalize.py trained from perturbed starts), so run that first.
 
-    .venv/bin/python experiments/generalize/starts.py [--sizes 0] [--seeds 1-10] [--report]
+    .venv/bin/python experiments/generalize/starts.py [--sizes 0] [--seeds 1-10]
+        [--start-yaw DEG] [--pose-noise RAD] [--starts N] [--report]
 
 Verdicts are cached in starts/KEY-LEVEL.json beside the runs' results.
 """
@@ -44,7 +46,10 @@ def verdict(root: Path, config: cfg.RunConfig, yaw: float, noise: float) -> dict
     """Successes of the run's best at its own targets from N_STARTS held-out starts each
     (cached; None: the run folder is not here)."""
     def judge(run: runner.Run, best: Population) -> dict:
-        own = generalize.training_points(run)  # the packaged task's: where the model puts it
+        # the packaged task's: where the model puts it; a target once, however many
+        # training starts it had
+        own = generalize.training_points(run)
+        own = own[np.sort(np.unique(own, axis=0, return_index=True)[1])]
         points = np.repeat(own, N_STARTS if yaw or noise else 1, axis=0)
         begin = (starts.held_out(run.character.model, len(points), yaw, noise)
                  if yaw or noise else None)
@@ -63,11 +68,17 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--sizes", default="0")
     p.add_argument("--seeds", default="1-10")
+    p.add_argument("--start-yaw", type=float, default=0.0, help="the runs trained from "
+                   "starts turned within +-DEG")
+    p.add_argument("--pose-noise", type=float, default=0.0, help="the runs trained from "
+                   "poses offset within +-RAD")
+    p.add_argument("--starts", type=int, default=1, help="the runs' starts per target")
     p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")
     a = p.parse_args()
     root = a.root.resolve()
-    head = " | ".join(f"yaw ±{y:g}°" if y else (f"pose ±{n:g} rad" if n else "as evolved")
+    plain = "unperturbed" if a.start_yaw or a.pose_noise else "as evolved"
+    head = " | ".join(f"yaw ±{y:g}°" if y else (f"pose ±{n:g} rad" if n else plain)
                       for y, n in LEVELS)
     for size in (int(s) for s in a.sizes.split(",")):
         print(f"\ntraining targets: {size or '1 (the fixed target)'}; animator-grade "
@@ -75,7 +86,8 @@ def main() -> None:
         print(f"| seed | {head} |\n" + "|---" * (len(LEVELS) + 1) + "|")
         totals = np.zeros(len(LEVELS), int)
         for s in seeds(a.seeds):
-            config = cfg.replace(cfg.RunConfig(), seed=s, targets=size)
+            config = cfg.replace(cfg.RunConfig(), seed=s, targets=size, starts=a.starts,
+                                 start_yaw=a.start_yaw, pose_noise=a.pose_noise)
             if cached(root, config) is None:
                 continue
             cells = []
