@@ -119,13 +119,16 @@ def main() -> None:
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))
         counts, old = [], []
+        label = str(size or "1 (the fixed target)") + (
+            f", {a.starts} starts (yaw ±{a.start_yaw:g}°, pose ±{a.pose_noise:g} rad)"
+            if a.start_yaw or a.pose_noise else "")
         for c, s in zip(configs, summaries, strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:
                 continue
             counts.append(h["successes"])
             old.append(h.get("paper_successes"))
-            print(f"| {size or '1 (the fixed target)'} | {c.seed} | {s['final']['success']} | "
+            print(f"| {label} | {c.seed} | {s['final']['success']} | "
                   f"{h['successes']} | {_get(h, 'within_5')} | {_get(h, 'paper_successes')} | "
                   f"{100 * h['distance_median']:.0f} % | {_get(h, 'still_median', '.2g')} "
                   f"rad/s | {s.get('cpu_s', 0) / 60:.1f} min |", flush=True)
