@@ -82,6 +82,7 @@ def test_a_start_yaw_needs_a_free_root():
     ("starts = 0", "starts must be 1 to 1000"),
     ("starts = 4", "starts = 4 needs start_yaw or pose_noise"),
     ("starts = 2.5", "starts must be a whole number"),
+    ("targets = 100\nstarts = 20\nstart_yaw = 5.0", "targets x starts must be at most 1000"),
 ])
 def test_bad_perturbation_settings_are_one_line(text, message):
     with pytest.raises(EmotError, match=message):

@@ -40,6 +40,15 @@ def seeds(text: str) -> list[int]:
     return list(range(int(lo), int(hi or lo) + 1))
 
 
+def add_start_flags(p: argparse.ArgumentParser) -> None:
+    """The runs' training starts (this script's and starts.py's)."""
+    p.add_argument("--start-yaw", type=float, default=0.0, help="runs trained from starts "
+                   "turned within +-DEG degrees")
+    p.add_argument("--pose-noise", type=float, default=0.0, help="runs trained from start "
+                   "poses offset within +-RAD per joint")
+    p.add_argument("--starts", type=int, default=1, help="perturbed starts per target")
+
+
 def cached_verdict(path: Path, folder: Path,
                    judge: Callable[[runner.Run, Population], dict]) -> dict | None:
     """The verdict cached at `path`, else `judge` of the run in `folder` (its best), cached
@@ -96,11 +105,7 @@ def main() -> None:
     p.add_argument("--sizes", default="0,1,4,8,16")
     p.add_argument("--seeds", default="1-10")
     p.add_argument("--population", type=int, default=None)
-    p.add_argument("--start-yaw", type=float, default=0.0, help="train from starts turned "
-                   "within +-DEG degrees")
-    p.add_argument("--pose-noise", type=float, default=0.0, help="train from start poses "
-                   "offset within +-RAD per joint")
-    p.add_argument("--starts", type=int, default=1, help="perturbed starts per target")
+    add_start_flags(p)
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")

@@ -33,11 +33,6 @@ LEVELS = ((0.0, 0.0), (2.0, 0.0), (5.0, 0.0), (15.0, 0.0), (45.0, 0.0), (0.0, 0.
           (0.0, 0.05), (0.0, 0.1))
 
 
-def seeds(text: str) -> list[int]:
-    lo, _, hi = text.partition("-")
-    return list(range(int(lo), int(hi or lo) + 1))
-
-
 def _path(root: Path, config: cfg.RunConfig, yaw: float, noise: float) -> Path:
     return root / "starts" / f"{key(config)}-yaw{yaw:g}-noise{noise:g}.json"
 
@@ -68,11 +63,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--sizes", default="0")
     p.add_argument("--seeds", default="1-10")
-    p.add_argument("--start-yaw", type=float, default=0.0, help="the runs trained from "
-                   "starts turned within +-DEG")
-    p.add_argument("--pose-noise", type=float, default=0.0, help="the runs trained from "
-                   "poses offset within +-RAD")
-    p.add_argument("--starts", type=int, default=1, help="the runs' starts per target")
+    driver.add_start_flags(p)
     p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")
     a = p.parse_args()
@@ -85,7 +76,7 @@ def main() -> None:
               f"successes (within 5 %) from {N_STARTS} held-out starts per target\n")
         print(f"| seed | {head} |\n" + "|---" * (len(LEVELS) + 1) + "|")
         totals = np.zeros(len(LEVELS), int)
-        for s in seeds(a.seeds):
+        for s in driver.seeds(a.seeds):
             config = cfg.replace(cfg.RunConfig(), seed=s, targets=size, starts=a.starts,
                                  start_yaw=a.start_yaw, pose_noise=a.pose_noise)
             if cached(root, config) is None:

@@ -138,6 +138,9 @@ def check(c: RunConfig) -> None:
     if not 1 <= c.starts <= MAX_TARGETS:
         raise EmotError(f"starts must be 1 to {MAX_TARGETS} (perturbed starts per scenario), "
                         f"not {c.starts}")
+    if max(c.targets, 1) * c.starts > MAX_TARGETS:
+        raise EmotError(f"targets x starts must be at most {MAX_TARGETS} simulations per "
+                        f"individual, not {c.targets} x {c.starts}")
     if c.starts > 1 and not (c.start_yaw or c.pose_noise):
         raise EmotError(f"starts = {c.starts} needs start_yaw or pose_noise (--start-yaw, "
                         "--pose-noise): unperturbed starts are all the same start")
