@@ -6,8 +6,11 @@ evolve with the paper's parameters (Table 2) and judge the best on the 20 held-o
 (animator-grade). `--sizes 0` is the single fixed target of the packaged task (the baseline).
 
     .venv/bin/python experiments/generalize/generalize.py [--sizes 0,1,4,8,16] [--seeds 1-10]
-        [--population N] [--start-yaw DEG] [--pose-noise RAD] [--starts N] [--workers 2]
-        [--report]
+        [--population N] [--functions add,sub,mul,div,ifneg,abs,sqrt] [--start-yaw DEG]
+        [--pose-noise RAD] [--starts N] [--workers 2] [--report]
+
+`--functions` evolves with another function set (default: the paper's + - * / IfNeg; rows
+labelled with it).
 
 `--start-yaw` / `--pose-noise` train from perturbed starts too (`--starts N` draws per
 training target, `emot evolve --start-yaw --pose-noise --starts`); the held-out targets are
@@ -105,6 +108,8 @@ def main() -> None:
     p.add_argument("--sizes", default="0,1,4,8,16")
     p.add_argument("--seeds", default="1-10")
     p.add_argument("--population", type=int, default=None)
+    p.add_argument("--functions", default=",".join(cfg.EMOT_FUNCTIONS),
+                   help="the function set, comma-separated (emot gep functions)")
     add_start_flags(p)
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
@@ -119,14 +124,17 @@ def main() -> None:
         # training target, if one did), as `emot evolve jumper --targets N` gives it
         configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size,
                                gep_population_size=a.population, start_yaw=a.start_yaw,
-                               pose_noise=a.pose_noise, starts=a.starts)
+                               pose_noise=a.pose_noise, starts=a.starts,
+                               functions=tuple(a.functions.split(",")))
                    for s in seeds(a.seeds)]
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))
         counts, old = [], []
         label = str(size or "1 (the fixed target)") + (
             f", {a.starts} starts (yaw ±{a.start_yaw:g}°, pose ±{a.pose_noise:g} rad)"
-            if a.start_yaw or a.pose_noise else "")
+            if a.start_yaw or a.pose_noise else "") + (
+            f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
+            else "")
         for c, s in zip(configs, summaries, strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:
