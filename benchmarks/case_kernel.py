@@ -1,7 +1,8 @@
-"""The fitness-case kernel (`_cases`, what runs: rows indexed in place) against two earlier
-versions kept here: rows taken as array views (#17's first version) and one dispatch per node
-and case (before #17); the quartic's SR settings, random genomes, on 10 cases (population 30)
-and 1,000 cases (population 500). All three compute the same bits (asserted).
+"""The fitness-case kernel (`_cases`, what runs: rows indexed in place, terminals read from
+their columns) against three earlier versions kept here: terminals copied into node rows
+(#17's second version), rows taken as array views (its first) and one dispatch per node and
+case (before #17); the quartic's SR settings, random genomes, on 10 cases (population 30)
+and 1,000 cases (population 500). All four compute the same bits (asserted).
 
     .venv/bin/python benchmarks/case_kernel.py
 """
@@ -17,6 +18,48 @@ import numpy as np
 from emot.gep.evaluate import _ADD, _DIV, _IFNEG, _MUL, _SUB, CONSTANT, VARIABLE, _cases, apply
 from emot.gep.genome import GenomeSpec, random_population
 from emot.gep.karva import compile_population
+
+
+@numba.njit(cache=True)
+def copied_terminals(op, arg, value, size, cases, out):
+    n_pop, n_genes, length = op.shape
+    columns = np.ascontiguousarray(cases.T)
+    n = cases.shape[0]
+    buf = np.empty((length + 3, n))
+    for p in range(n_pop):
+        for g in range(n_genes):
+            o = op[p, g]
+            a = arg[p, g]
+            for i in range(size[p, g] - 1, -1, -1):
+                k = o[i]
+                c = a[i]
+                if k == VARIABLE:
+                    for j in range(n):
+                        buf[i, j] = columns[c, j]
+                elif k == CONSTANT:
+                    x = value[p, g, i]
+                    for j in range(n):
+                        buf[i, j] = x
+                elif k == 0:
+                    for j in range(n):
+                        buf[i, j] = _ADD(buf[c, j], buf[c + 1, j])
+                elif k == 1:
+                    for j in range(n):
+                        buf[i, j] = _SUB(buf[c, j], buf[c + 1, j])
+                elif k == 2:
+                    for j in range(n):
+                        buf[i, j] = _MUL(buf[c, j], buf[c + 1, j])
+                elif k == 3:
+                    for j in range(n):
+                        buf[i, j] = _DIV(buf[c, j], buf[c + 1, j])
+                elif k == 5:
+                    for j in range(n):
+                        buf[i, j] = _IFNEG(buf[c, j], buf[c + 1, j], buf[c + 2, j])
+                else:
+                    for j in range(n):
+                        buf[i, j] = apply(k, buf[c, j], buf[c + 1, j], buf[c + 2, j])
+            for j in range(n):
+                out[p, g, j] = buf[0, j]
 
 
 @numba.njit(cache=True)
@@ -88,7 +131,7 @@ def per_case_dispatch(op, arg, value, size, cases, out):
                 out[p, g, j] = buf[0, j]
 
 
-KERNELS = (_cases, row_views, per_case_dispatch)
+KERNELS = (_cases, copied_terminals, row_views, per_case_dispatch)
 
 
 def measure(n_cases: int, population: int, repeats: int) -> None:

@@ -98,56 +98,73 @@ def _each(op, arg, value, size, inputs, out):
 
 
 @numba.njit(cache=True)
-def _cases(op, arg, value, size, cases, out):
-    """Every gene on every case, node by node over all the cases at once (`gene_cases`)."""
-    n_pop, n_genes, length = op.shape
-    columns = np.ascontiguousarray(cases.T)  # a terminal's values side by side
-    buf = np.empty((length + 3, cases.shape[0]))
-    for p in range(n_pop):
-        for g in range(n_genes):
-            gene_cases(op[p, g], arg[p, g], value[p, g], size[p, g], columns, buf, out[p, g])
+def case_work(cases, length):
+    """`gene_cases`' buffers for fitness cases `[N, C]` and genes of `length` symbols: the
+    work rows `[C + length + 3, N]`, the cases' columns first (a terminal's values side by
+    side), and the row map, every node on a row of its own until a gene says otherwise."""
+    n_columns = cases.shape[1]
+    work = np.empty((n_columns + length + 3, cases.shape[0]))
+    work[:n_columns] = cases.T
+    row = np.arange(n_columns, n_columns + length + 3).astype(np.int64)
+    return work, row
 
 
 @numba.njit(cache=True)
-def gene_cases(o, a, value, size, columns, buf, out):
+def _cases(op, arg, value, size, cases, out):
+    """Every gene on every case, node by node over all the cases at once (`gene_cases`)."""
+    n_pop, n_genes, length = op.shape
+    work, row = case_work(cases, length)
+    for p in range(n_pop):
+        for g in range(n_genes):
+            gene_cases(op[p, g], arg[p, g], value[p, g], size[p, g], work, row, out[p, g])
+
+
+@numba.njit(cache=True)
+def gene_cases(o, a, value, size, work, row, out):
     """One gene's program on every case: one dispatch per node, then each primitive's own
     loop over the cases. The same scalar functions as `eval_one`, so the same bits.
-    `columns` is `[C, N]` (a terminal's values side by side), `buf` at least
-    `[size + 3, N]`; the caller allocates both once. Rows are indexed in place, never
-    sliced: a slice is a new array view whose reference counting cost more than a small
-    problem's arithmetic (benchmarks/case_kernel.py: 3.5x faster on 10 cases, 1.3x on
-    1,000)."""
-    n = buf.shape[1]
+    `work` and `row` come from `case_work` (allocated once by the caller). A terminal is
+    read from its column where it lies (`row[i]` names the row holding node i's values):
+    copying it would cost as much as the arithmetic, half the nodes being terminals
+    (benchmarks/case_kernel.py). Rows are indexed in place, never sliced: a slice is a new
+    array view whose reference counting cost more than a small problem's arithmetic."""
+    n = work.shape[1]
+    base = work.shape[0] - row.shape[0]  # the first node row, after the columns
     for i in range(size - 1, -1, -1):
         k = o[i]
         c = a[i]
         if k == VARIABLE:
-            for j in range(n):
-                buf[i, j] = columns[c, j]
-        elif k == CONSTANT:
+            row[i] = c
+            continue
+        r = base + i
+        row[i] = r
+        if k == CONSTANT:
             x = value[i]
             for j in range(n):
-                buf[i, j] = x
-        elif k == 0:
+                work[r, j] = x
+            continue
+        x, y, z = row[c], row[c + 1], row[c + 2]
+        if k == 0:
             for j in range(n):
-                buf[i, j] = _ADD(buf[c, j], buf[c + 1, j])
+                work[r, j] = _ADD(work[x, j], work[y, j])
         elif k == 1:
             for j in range(n):
-                buf[i, j] = _SUB(buf[c, j], buf[c + 1, j])
+                work[r, j] = _SUB(work[x, j], work[y, j])
         elif k == 2:
             for j in range(n):
-                buf[i, j] = _MUL(buf[c, j], buf[c + 1, j])
+                work[r, j] = _MUL(work[x, j], work[y, j])
         elif k == 3:
             for j in range(n):
-                buf[i, j] = _DIV(buf[c, j], buf[c + 1, j])
+                work[r, j] = _DIV(work[x, j], work[y, j])
         elif k == 5:
             for j in range(n):
-                buf[i, j] = _IFNEG(buf[c, j], buf[c + 1, j], buf[c + 2, j])
+                work[r, j] = _IFNEG(work[x, j], work[y, j], work[z, j])
         else:
             for j in range(n):
-                buf[i, j] = apply(k, buf[c, j], buf[c + 1, j], buf[c + 2, j])
+                work[r, j] = apply(k, work[x, j], work[y, j], work[z, j])
+    top = row[0]
     for j in range(n):
-        out[j] = buf[0, j]
+        out[j] = work[top, j]
 
 
 def evaluate_each(programs: Programs, inputs: np.ndarray, out: np.ndarray | None = None

@@ -18,7 +18,7 @@ import numpy as np
 
 from emot.errors import EmotError
 from emot.gep.algorithm import Engine, _tell_kernel
-from emot.gep.evaluate import apply, evaluate_cases, gene_cases, link
+from emot.gep.evaluate import apply, case_work, evaluate_cases, gene_cases, link
 from emot.gep.fitness import ferreira_fitness, ferreira_one
 from emot.gep.genome import Population
 from emot.gep.karva import compile_gene, compile_population
@@ -96,15 +96,14 @@ def _fused_fitness(genes, dc, constants, arities, opcodes, n_functions, constant
     op = np.empty(length, np.int32)
     arg = np.empty(length, np.int32)
     value = np.empty(length)
-    columns = np.ascontiguousarray(cases.T)
-    buf = np.empty((length + 3, n_cases))
+    work, row = case_work(cases, length)
     outputs = np.empty((n_genes, n_cases))
     linked = np.empty(n_cases)
     for p in range(n_pop):
         for g in range(n_genes):
             size = compile_gene(genes[p, g], dc[p, g], constants[p, g], arities, opcodes,
                                 n_functions, constant_symbol, op, arg, value)
-            gene_cases(op, arg, value, size, columns, buf, outputs[g])
+            gene_cases(op, arg, value, size, work, row, outputs[g])
         for j in range(n_cases):  # as _link: left to right
             acc = outputs[0, j]
             for g in range(1, n_genes):
