@@ -134,7 +134,7 @@ def main() -> None:
             f", {a.starts} starts (yaw ±{a.start_yaw:g}°, pose ±{a.pose_noise:g} rad)"
             if a.start_yaw or a.pose_noise else "") + (
             f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
-            else "")
+            else "") + (f", population {a.population}" if a.population else "")
         for c, s in zip(configs, summaries, strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:
