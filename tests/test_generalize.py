@@ -106,3 +106,28 @@ def test_the_report_shows_an_evaluation(run):
     assert code == 0, err
     page = report.render(run)
     assert "Other targets (emot evaluate)" in page and "of 1 targets reached" in page
+
+
+def test_worst_aggregate_scores_a_controller_by_its_worst_target(tmp_path):
+    from emot.run.sweep import key
+    from emot.tasks.base import Context
+
+    config = cfg.RunConfig(head=5, seed=2, duration=0.3, targets=3, aggregate="worst",
+                           gep=GepConfig(population_size=6))
+    run = runner.build(tmp_path / "r", config)
+    pop = run.engine.init(np.random.default_rng(0)).population
+    context = Context(1, 1)
+    worst = run.evaluator.evaluate(pop, context)
+    flat = {k: v.reshape(-1) for k, v in worst.measures.items()}
+    each = run.task.standardized(flat, context).reshape(-1, 3)  # [individual, target]
+    assert np.isfinite(each).all() and np.array_equal(worst.fitness, each.max(axis=1))
+    mean = runner.build(tmp_path / "m", cfg.replace(config, aggregate="mean"))
+    assert np.allclose(mean.evaluator.evaluate(pop, context).fitness, each.mean(axis=1))
+    assert (each.max(axis=1) > each.mean(axis=1)).any()  # the two do differ here
+    plain = cfg.replace(config, aggregate="mean")
+    assert key(config) != key(plain) and cfg.loads(cfg.dumps(config)) == config
+    old = "".join(line + "\n" for line in cfg.dumps(plain).splitlines()
+                  if not line.startswith("aggregate"))  # a config.toml from before it
+    assert "aggregate" in cfg.dumps(plain) and cfg.loads(old) == plain
+    with pytest.raises(EmotError, match="aggregate must be one of mean, worst"):
+        cfg.replace(config, aggregate="median")

@@ -7,10 +7,13 @@ evolve with the paper's parameters (Table 2) and judge the best on the 20 held-o
 
     .venv/bin/python experiments/generalize/generalize.py [--sizes 0,1,4,8,16] [--seeds 1-10]
         [--population N] [--functions add,sub,mul,div,ifneg,abs,sqrt] [--start-yaw DEG]
-        [--pose-noise RAD] [--starts N] [--workers 2] [--report]
+        [--pose-noise RAD] [--starts N] [--aggregate worst] [--workers 2] [--report]
 
 `--functions` evolves with another function set (default: the paper's + - * / IfNeg; rows
 labelled with it).
+
+`--aggregate worst` scores a controller by its worst training target instead of the mean
+(`emot evolve --aggregate`; rows labelled with it).
 
 `--start-yaw` / `--pose-noise` train from perturbed starts too (`--starts N` draws per
 training target, `emot evolve --start-yaw --pose-noise --starts`); the held-out targets are
@@ -110,6 +113,8 @@ def main() -> None:
     p.add_argument("--population", type=int, default=None)
     p.add_argument("--functions", default=",".join(cfg.EMOT_FUNCTIONS),
                    help="the function set, comma-separated (emot gep functions)")
+    p.add_argument("--aggregate", choices=cfg.AGGREGATES, default="mean",
+                   help="one fitness from the training targets' scores")
     add_start_flags(p)
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
@@ -125,7 +130,8 @@ def main() -> None:
         configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size,
                                gep_population_size=a.population, start_yaw=a.start_yaw,
                                pose_noise=a.pose_noise, starts=a.starts,
-                               functions=tuple(a.functions.split(",")))
+                               functions=tuple(a.functions.split(",")),
+                               aggregate=a.aggregate)
                    for s in seeds(a.seeds)]
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))
@@ -134,7 +140,8 @@ def main() -> None:
             f", {a.starts} starts (yaw ±{a.start_yaw:g}°, pose ±{a.pose_noise:g} rad)"
             if a.start_yaw or a.pose_noise else "") + (
             f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
-            else "") + (f", population {a.population}" if a.population else "")
+            else "") + (f", population {a.population}" if a.population else "") + (
+            f", {a.aggregate} target" if a.aggregate != "mean" else "")
         for c, s in zip(configs, summaries, strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:

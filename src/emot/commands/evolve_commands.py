@@ -50,6 +50,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--starts", type=int, metavar="N", help="with --start-yaw / "
                     "--pose-noise: train each scenario from N perturbed starts, each its "
                     "own draw (default 1)")
+    ev.add_argument("--aggregate", choices=("mean", "worst"), help="one fitness from the "
+                    "scenarios' scores (many --targets or --starts): their mean (default) "
+                    "or the worst")
     ev.add_argument("--stop-on-success", action="store_true", help="stop at the first "
                     "generation in which a controller passes the task's success and keep "
                     "the fittest of those (default: evolve every generation)")
@@ -96,7 +99,7 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           targets=args.targets, target_site=args.target_site,
                           target_radius=_pair(args.target_radius),
                           start_yaw=args.start_yaw, pose_noise=args.pose_noise,
-                          starts=args.starts,
+                          starts=args.starts, aggregate=args.aggregate,
                           stop_on_success=True if args.stop_on_success else None,
                           keep_passing=False if args.keep_fittest else None)
 
@@ -148,7 +151,8 @@ def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     """--resume continues the run as configured: a setting beside it would be ignored."""
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
              "task", "no_cache", "force", "targets", "target_site", "target_radius",
-             "start_yaw", "pose_noise", "stop_on_success", "keep_fittest", "attempts")
+             "start_yaw", "pose_noise", "starts", "aggregate", "stop_on_success", "keep_fittest",
+             "attempts")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "

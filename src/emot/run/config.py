@@ -29,8 +29,9 @@ MAX_TARGETS = 1000  # each target is one more simulation per individual
 # results cached before it existed are still found (and a new default is a new identity)
 ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0],
                "stop_on_success": False, "keep_passing": False, "start_yaw": 0.0,
-               "pose_noise": 0.0, "starts": 1}
+               "pose_noise": 0.0, "starts": 1, "aggregate": "mean"}
 MAX_POSE_NOISE = 1.0  # radians: a "small start-pose noise", not a new pose
+AGGREGATES = ("mean", "worst")  # how an individual's scenarios make one fitness
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,9 @@ class RunConfig:
     # each scenario is trained from this many perturbed starts (each its own draw): a
     # controller for a spread of starts, not for one
     starts: int = 1
+    # one fitness from an individual's scenarios: "mean" (the default), or "worst" (the
+    # highest standardized fitness: a controller is as good as its worst target or start)
+    aggregate: str = "mean"
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
@@ -102,7 +106,7 @@ class RunConfig:
 
 
 def check(c: RunConfig) -> None:
-    for name in ("task", "character", "target_site"):
+    for name in ("task", "character", "target_site", "aggregate"):
         if not isinstance(getattr(c, name), str):
             raise EmotError(f"{name} must be a string, not {str(getattr(c, name))[:40]!r}")
     if not c.functions or not all(isinstance(f, str) for f in c.functions):
@@ -122,6 +126,9 @@ def check(c: RunConfig) -> None:
         if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(
                 value):
             raise EmotError(f"{name} must be a finite number, not {value!r}")
+    if c.aggregate not in AGGREGATES:
+        raise EmotError(f"aggregate must be one of {', '.join(AGGREGATES)} (how the "
+                        f"scenarios' scores make one fitness), not {c.aggregate!r}")
     if c.seed < 0:
         raise EmotError(f"seed must be >= 0, not {c.seed}")
     if c.generations < 1:

@@ -48,6 +48,7 @@ class Evaluator:
     executor: Any = None  # a concurrent.futures.Executor
     task_ref: str = ""  # how workers find the task: a packaged name or a file path
     workers: int = 0  # chunks per generation on the executor (0: this machine's cores)
+    aggregate: str = "mean"  # one fitness from the scenarios' (RunConfig.aggregate)
 
     def __post_init__(self) -> None:
         if self.spec.n_genes != self.character.model.nu:
@@ -78,7 +79,8 @@ class Evaluator:
             raise UserTaskError(f"task {self.task.name!r}, generation {context.generation}: "
                                 f"score() raised {type(exc).__name__}: {exc}") from exc
         fitness = check_fitness(self.task, raw_fitness, status == 0, context.generation)
-        fitness = fitness.reshape(-1, n_scen).mean(axis=1)
+        fitness = fitness.reshape(-1, n_scen)
+        fitness = fitness.max(axis=1) if self.aggregate == "worst" else fitness.mean(axis=1)
         if not self.use_cache:
             cache.clear()
         return Evaluation(fitness, {n: v.reshape(-1, n_scen) for n, v in measures.items()},

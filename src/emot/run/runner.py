@@ -64,7 +64,7 @@ class Run:
     def __post_init__(self) -> None:
         self.evaluator = Evaluator(self.task, self.character, self.engine.spec, self.sim,
                                    self.config.cache, executor=self.executor,
-                                   workers=self.workers,
+                                   workers=self.workers, aggregate=self.config.aggregate,
                                    task_ref="" if self.task_given else self.config.task)
 
     @property
