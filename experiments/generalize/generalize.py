@@ -154,7 +154,7 @@ def main() -> None:
                   f"rad/s | {s.get('cpu_s', 0) / 60:.1f} min |", flush=True)
         for name, values in (("animator-grade", counts), ("old notion", old)):
             if values and None not in values:
-                print(f"| {size} | all | {name}: {_interval(values)}, runs with >= 16: "
+                print(f"| {label} | all | {name}: {_interval(values)}, runs with >= 16: "
                       f"{sum(v >= 16 for v in values)}/{len(values)} |" + " |" * 6)
 
 

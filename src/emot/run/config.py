@@ -63,7 +63,7 @@ class RunConfig:
     threads: int = 0  # physics threads; 0 means all cores
     cache: bool = True  # reuse the simulation of an already simulated phenotype
     # #15: evolve for this many targets drawn on a ring around the character's start (the
-    # site `target_site` moved; 0: the task's own scenarios), the mean score over them
+    # site `target_site` moved; 0: the task's own scenarios), one score over them (aggregate)
     targets: int = 0
     target_site: str = "target"
     target_radius: tuple[float, float] = (1.0, 2.0)
