@@ -7,13 +7,17 @@ evolve with the paper's parameters (Table 2) and judge the best on the 20 held-o
 
     .venv/bin/python experiments/generalize/generalize.py [--sizes 0,1,4,8,16] [--seeds 1-10]
         [--population N] [--functions add,sub,mul,div,ifneg,abs,sqrt] [--start-yaw DEG]
-        [--pose-noise RAD] [--starts N] [--aggregate worst] [--workers 2] [--report]
+        [--pose-noise RAD] [--starts N] [--aggregate worst] [--task FILE] [--workers 2]
+        [--report]
 
 `--functions` evolves with another function set (default: the paper's + - * / IfNeg; rows
 labelled with it).
 
 `--aggregate worst` scores a controller by its worst training target instead of the mean
 (`emot evolve --aggregate`; rows labelled with it).
+
+`--task` evolves with a fitness variant (a task file with the Jumper's measures and success,
+e.g. `variants/jumper_still.py`; rows labelled with its name).
 
 `--start-yaw` / `--pose-noise` train from perturbed starts too (`--starts N` draws per
 training target, `emot evolve --start-yaw --pose-noise --starts`); the held-out targets are
@@ -115,6 +119,8 @@ def main() -> None:
                    help="the function set, comma-separated (emot gep functions)")
     p.add_argument("--aggregate", choices=cfg.AGGREGATES, default="mean",
                    help="one fitness from the training targets' scores")
+    p.add_argument("--task", default="jumper", help="the task: jumper or a variant's file "
+                   "(its measures and success must be the Jumper's)")
     add_start_flags(p)
     p.add_argument("--workers", type=int, default=1)
     p.add_argument("--root", type=Path, default=HERE)
@@ -127,7 +133,7 @@ def main() -> None:
     for size in (int(s) for s in a.sizes.split(",")):
         # the defaults' delivered controller (keep_passing: the fittest that passed every
         # training target, if one did), as `emot evolve jumper --targets N` gives it
-        configs = [cfg.replace(cfg.RunConfig(), seed=s, targets=size,
+        configs = [cfg.replace(cfg.RunConfig(), task=a.task, seed=s, targets=size,
                                gep_population_size=a.population, start_yaw=a.start_yaw,
                                pose_noise=a.pose_noise, starts=a.starts,
                                functions=tuple(a.functions.split(",")),
@@ -141,7 +147,8 @@ def main() -> None:
             if a.start_yaw or a.pose_noise else "") + (
             f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
             else "") + (f", population {a.population}" if a.population else "") + (
-            f", {a.aggregate} target" if a.aggregate != "mean" else "")
+            f", {a.aggregate} target" if a.aggregate != "mean" else "") + (
+            f", {Path(a.task).stem}" if a.task != "jumper" else "")
         for c, s in zip(configs, summaries, strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:
