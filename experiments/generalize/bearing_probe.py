@@ -1,0 +1,74 @@
+"""Is the scan the steering? Replace the bearing's program of an evolved controller by a
+pointing rule and judge it on the 20 held-out targets.
+
+Every steering controller of the population-200 row turns its bearing all run (a ramp or a
+constant). A bearing that points at the target and stops there is one gene: `k0 = c *
+target[1]` (the target's sideways coordinate seen from the bearing; a velocity motor, so the
+bearing turns until the target is straight ahead or behind, depending on the sign of c).
+If the other joints' programs only needed the bearing pointed at the target, this would
+keep the steering and stop the bearing; if they hop on the scan's rhythm, nothing moves.
+
+    .venv/bin/python experiments/generalize/bearing_probe.py [--seeds 1,2,3,5,6,8]
+        [--targets 4] [--population 200]
+
+Reads the runs of generalize.py (runs/KEY/, not committed: run the row first).
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from emot.gep.genome import Population
+from emot.run import config as cfg
+from emot.run import generalize, runner, targets
+from emot.run.sweep import key
+
+HERE = Path(__file__).resolve().parent
+GAINS = (-5.0, -2.0, -1.0, 1.0, 2.0, 5.0)
+
+
+def pointing(run: runner.Run, best: Population, gain: float) -> Population:
+    """`best` with the bearing's gene (the first) replaced by `gain * target[1]`."""
+    spec, names = run.engine.spec, list(run.engine.spec.symbol_names)
+    out = best.copy()
+    out.genes[0, 0, :3] = (names.index("mul"), names.index("target[1]"), spec.constant_symbol)
+    out.dc[0, 0, 0] = 0  # the first constant symbol reads the gene's constant 0
+    out.constants[0, 0, 0] = gain
+    return out
+
+
+def row(run: runner.Run, pop: Population, points: np.ndarray, label: str) -> str:
+    results = generalize.evaluate(run, pop, points)
+    d = np.array([r["measures"]["distance"] for r in results])
+    still = np.median([r["measures"]["still"] for r in results])
+    passed = sum(bool(r["success"]) for r in results)
+    return (f"| {label} | {passed} | {int(np.sum(d <= 0.05))} | {int(np.sum(d <= 0.10))} | "
+            f"{100 * np.median(d):.0f} % | {still:.2g} rad/s |")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--seeds", default="1,2,3,5,6,8")
+    p.add_argument("--targets", type=int, default=4)
+    p.add_argument("--population", type=int, default=200)
+    p.add_argument("--root", type=Path, default=HERE)
+    a = p.parse_args()
+    print("| seed, bearing | held-out, animator-grade | within 5 % | within 10 % | median "
+          "distance | median fastest joint, last s |\n" + "|---" * 6 + "|")
+    for seed in (int(s) for s in a.seeds.split(",")):
+        config = cfg.replace(cfg.RunConfig(), seed=seed, targets=a.targets,
+                             gep_population_size=a.population)
+        run, best = generalize.load(a.root / "runs" / key(config))
+        points = targets.held_out(run.character.model, run.config.target_site,
+                                  run.config.target_radius)
+        print(row(run, best, points, f"{seed}, evolved"), flush=True)
+        for gain in GAINS:
+            print(row(run, pointing(run, best, gain), points, f"{seed}, {gain:+g} target[1]"),
+                  flush=True)
+
+
+if __name__ == "__main__":
+    main()
