@@ -59,6 +59,42 @@ def add_start_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--starts", type=int, default=1, help="perturbed starts per target")
 
 
+def add_row_flags(p: argparse.ArgumentParser) -> None:
+    """The flags that name a row's runs (this script's and failures.py's)."""
+    p.add_argument("--sizes", default="0,1,4,8,16")
+    p.add_argument("--seeds", default="1-10")
+    p.add_argument("--population", type=int, default=None)
+    p.add_argument("--functions", default=",".join(cfg.EMOT_FUNCTIONS),
+                   help="the function set, comma-separated (emot gep functions)")
+    p.add_argument("--aggregate", choices=cfg.AGGREGATES, default="mean",
+                   help="one fitness from the training targets' scores")
+    p.add_argument("--task", default="jumper", help="the task: jumper or a variant's file "
+                   "(its measures and success must be the Jumper's)")
+    add_start_flags(p)
+    p.add_argument("--root", type=Path, default=HERE)
+
+
+def row_configs(a: argparse.Namespace, size: int) -> list[cfg.RunConfig]:
+    """The runs of one row: `size` training targets, one per seed. The defaults' delivered
+    controller (keep_passing: the fittest that passed every training target, if one did),
+    as `emot evolve jumper --targets N` gives it."""
+    return [cfg.replace(cfg.RunConfig(), task=a.task, seed=s, targets=size,
+                        gep_population_size=a.population, start_yaw=a.start_yaw,
+                        pose_noise=a.pose_noise, starts=a.starts,
+                        functions=tuple(a.functions.split(",")), aggregate=a.aggregate)
+            for s in seeds(a.seeds)]
+
+
+def row_label(a: argparse.Namespace, size: int) -> str:
+    return str(size or "1 (the fixed target)") + (
+        f", {a.starts} starts (yaw ±{a.start_yaw:g}°, pose ±{a.pose_noise:g} rad)"
+        if a.start_yaw or a.pose_noise else "") + (
+        f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
+        else "") + (f", population {a.population}" if a.population else "") + (
+        f", {a.aggregate} target" if a.aggregate != "mean" else "") + (
+        f", {Path(a.task).stem}" if a.task != "jumper" else "")
+
+
 def cached_verdict(path: Path, folder: Path,
                    judge: Callable[[runner.Run, Population], dict]) -> dict | None:
     """The verdict cached at `path`, else `judge` of the run in `folder` (its best), cached
@@ -112,18 +148,8 @@ def _interval(values: list[int]) -> str:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--sizes", default="0,1,4,8,16")
-    p.add_argument("--seeds", default="1-10")
-    p.add_argument("--population", type=int, default=None)
-    p.add_argument("--functions", default=",".join(cfg.EMOT_FUNCTIONS),
-                   help="the function set, comma-separated (emot gep functions)")
-    p.add_argument("--aggregate", choices=cfg.AGGREGATES, default="mean",
-                   help="one fitness from the training targets' scores")
-    p.add_argument("--task", default="jumper", help="the task: jumper or a variant's file "
-                   "(its measures and success must be the Jumper's)")
-    add_start_flags(p)
+    add_row_flags(p)
     p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--root", type=Path, default=HERE)
     p.add_argument("--report", action="store_true", help="only report what is cached")
     a = p.parse_args()
     root = a.root.resolve()
@@ -131,24 +157,11 @@ def main() -> None:
           "| held-out, within 5 % | held-out, old notion | median held-out distance | "
           "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
     for size in (int(s) for s in a.sizes.split(",")):
-        # the defaults' delivered controller (keep_passing: the fittest that passed every
-        # training target, if one did), as `emot evolve jumper --targets N` gives it
-        configs = [cfg.replace(cfg.RunConfig(), task=a.task, seed=s, targets=size,
-                               gep_population_size=a.population, start_yaw=a.start_yaw,
-                               pose_noise=a.pose_noise, starts=a.starts,
-                               functions=tuple(a.functions.split(",")),
-                               aggregate=a.aggregate)
-                   for s in seeds(a.seeds)]
+        configs = row_configs(a, size)
         summaries = ([cached(root, c) for c in configs] if a.report
                      else run_sweep(configs, root, workers=a.workers))
         counts, old = [], []
-        label = str(size or "1 (the fixed target)") + (
-            f", {a.starts} starts (yaw ±{a.start_yaw:g}°, pose ±{a.pose_noise:g} rad)"
-            if a.start_yaw or a.pose_noise else "") + (
-            f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
-            else "") + (f", population {a.population}" if a.population else "") + (
-            f", {a.aggregate} target" if a.aggregate != "mean" else "") + (
-            f", {Path(a.task).stem}" if a.task != "jumper" else "")
+        label = row_label(a, size)
         for c, s in zip(configs, summaries, strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:
