@@ -2,8 +2,10 @@
 success (animator-grade) on each of the 20 held-out targets, and the controller itself.
 
 The runs are generalize.py's (the same flags name them; run that first). For each run: its
-controller's formulas (best.json), then one line per held-out target with the measures the
-checks read and the checks it fails, then how many targets fail each check.
+controller's formulas (best.json), then per held-out target the measures the checks read,
+the checks it fails, and each joint's mean velocity and peak speed over the last second (a
+joint that spins has its mean near its peak; one that kicks back and forth, a mean near 0);
+then how many targets fail each check.
 
     .venv/bin/python experiments/generalize/failures.py --sizes 8 --seeds 1 [--population N]
         [--task FILE] [--targets 0,3,10]
@@ -16,6 +18,7 @@ import json
 from collections import Counter
 
 import generalize as driver  # this folder's driver: its runs and their flags
+import mujoco
 import numpy as np
 
 from emot.run import generalize, targets
@@ -39,6 +42,19 @@ def line(point: np.ndarray, m: dict[str, float]) -> str:
             f"sinking {100 * m['penetration']:4.2f} cm  head hits {m['head_hits']:g}")
 
 
+def joint_speeds(model: mujoco.MjModel, time: np.ndarray, qvel: np.ndarray) -> str:
+    """Per hinge or slide joint, its mean velocity / peak speed over the last second of one
+    motion (`qvel` `[F, nv]`)."""
+    last = time >= time[-1] - 1.0
+    parts = []
+    one_dof = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
+    for j in range(model.njnt):
+        if int(model.jnt_type[j]) in one_dof:
+            v = qvel[last, model.jnt_dofadr[j]]
+            parts.append(f"{model.joint(j).name} {v.mean():+.2f}/{np.abs(v).max():.2f}")
+    return "  ".join(parts)
+
+
 def report(folder, only: list[int] | None) -> None:
     run, best = generalize.load(folder)
     for gene in json.loads((folder / "best.json").read_text())["genes"]:
@@ -47,12 +63,16 @@ def report(folder, only: list[int] | None) -> None:
                               run.config.target_radius)
     chosen = only if only is not None else list(range(len(points)))
     counts: Counter[str] = Counter()
-    for i, r in zip(chosen, generalize.evaluate(run, best, points[chosen]), strict=True):
+    trace = generalize.motions(run, best, points[chosen])
+    for k, (i, r) in enumerate(zip(chosen, generalize.evaluate(run, best, points[chosen]),
+                                   strict=True)):
         bad = failed_checks(r["measures"])
         if (not bad) != bool(r["success"]):  # these checks must be jumper.success's
             raise SystemExit(f"failures.py disagrees with the task's success on target {i}")
         counts.update(bad)
-        print(f"  {i:2d} {line(points[i], r['measures'])}  fails: {', '.join(bad) or '-'}")
+        print(f"  {i:2d} {line(points[i], r['measures'])}  fails: {', '.join(bad) or '-'}\n"
+              f"     last second, mean velocity/peak speed: "
+              f"{joint_speeds(run.character.model, trace.time, trace['qvel'][k])}")
     print(f"  failing, of {len(chosen)} targets: "
           + (", ".join(f"{n} {c}" for n, c in counts.most_common()) or "none"))
 

@@ -1,0 +1,73 @@
+"""Is a better general controller in the population than the one delivered? Every individual
+of a finished run's last population (its checkpoint: the population the last generation
+evaluated), judged on the 20 held-out targets like the delivered best (generalize.py).
+
+If some individual succeeds where the delivered best does not, the fitness ranks motions
+wrongly; if none does, the search never found one. The runs are generalize.py's (the same
+flags name them; run that first). About 3 CPU-minutes per run of population 100.
+
+    .venv/bin/python experiments/generalize/population.py --sizes 8 --seeds 1 [--top 10]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import generalize as driver  # this folder's driver: its runs and their flags
+import numpy as np
+
+from emot.gep.genome import Population
+from emot.run import checkpoint, generalize, runner, targets
+from emot.run.sweep import key
+from emot.tasks import jumper
+
+
+def judge(run: runner.Run, individual: Population) -> dict:
+    """One individual on the held-out targets: successes by both notions, median distance
+    and median fastest joint over the last second."""
+    points = targets.held_out(run.character.model, run.config.target_site,
+                              run.config.target_radius)
+    results = generalize.evaluate(run, individual, points)
+    ms = [{k: np.asarray([v]) for k, v in r["measures"].items()} for r in results]
+    distance = np.array([r["measures"]["distance"] for r in results])
+    return {"successes": sum(bool(r["success"]) for r in results),
+            "old": sum(bool(jumper.paper_success(m)[0]) for m in ms),
+            "within_5": int((distance <= 0.05).sum()),
+            "distance": float(np.median(distance)),
+            "still": float(np.median([r["measures"]["still"] for r in results]))}
+
+
+def scan(folder: Path, top: int) -> None:
+    run, _ = generalize.load(folder)
+    population = checkpoint.read(folder / "checkpoint").state.population
+    rows = [judge(run, population.take(np.array([i]))) for i in range(population.size)]
+    rows.sort(key=lambda r: (-r["successes"], -r["old"], r["distance"]))
+    for r in rows[:top]:
+        print(f"  animator-grade {r['successes']:2d}  old notion {r['old']:2d}  within 5 % "
+              f"{r['within_5']:2d}  median distance {100 * r['distance']:5.1f} %  median "
+              f"fastest joint {r['still']:.3g} rad/s")
+    steer_and_stop = sum(r["distance"] < 0.3 and r["still"] < 0.05 for r in rows)
+    print(f"  of {len(rows)}: {sum(r['successes'] > 0 for r in rows)} animator-grade on any "
+          f"held-out target, {sum(r['old'] >= 16 for r in rows)} with >= 16 by the old "
+          f"notion, {steer_and_stop} that steer (median distance < 30 %) and stop (median "
+          "fastest joint < 0.05 rad/s)")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    driver.add_row_flags(p)
+    p.add_argument("--top", type=int, default=10, help="print the best N individuals")
+    a = p.parse_args()
+    for size in (int(s) for s in a.sizes.split(",")):
+        for config in driver.row_configs(a, size):
+            folder = a.root.resolve() / "runs" / key(config)
+            print(f"{driver.row_label(a, size)}, seed {config.seed} ({folder.name}):")
+            if not (folder / "best.json").exists():
+                print("  not run here (generalize.py runs it)")
+                continue
+            scan(folder, a.top)
+
+
+if __name__ == "__main__":
+    main()
