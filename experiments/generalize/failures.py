@@ -22,7 +22,6 @@ import mujoco
 import numpy as np
 
 from emot.run import generalize, targets
-from emot.run.sweep import key
 from emot.tasks import jumper
 
 
@@ -83,14 +82,8 @@ def main() -> None:
     p.add_argument("--targets", default=None, help="only these held-out targets (indices)")
     a = p.parse_args()
     only = [int(i) for i in a.targets.split(",")] if a.targets else None
-    for size in (int(s) for s in a.sizes.split(",")):
-        for config in driver.row_configs(a, size):
-            folder = a.root.resolve() / "runs" / key(config)
-            print(f"{driver.row_label(a, size)}, seed {config.seed} ({folder.name}):")
-            if not (folder / "best.json").exists():
-                print("  not run here (generalize.py runs it)")
-                continue
-            report(folder, only)
+    for folder in driver.finished_runs(a):
+        report(folder, only)
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -93,6 +93,19 @@ def row_label(a: argparse.Namespace, size: int) -> str:
         else "") + (f", population {a.population}" if a.population else "") + (
         f", {a.aggregate} target" if a.aggregate != "mean" else "") + (
         f", {Path(a.task).stem}" if a.task != "jumper" else "")
+
+
+def finished_runs(a: argparse.Namespace) -> Iterator[Path]:
+    """The folder of each run the row flags name that has finished here, after a heading
+    line for it (failures.py's and population.py's loop)."""
+    for size in (int(s) for s in a.sizes.split(",")):
+        for config in row_configs(a, size):
+            folder = a.root.resolve() / "runs" / key(config)
+            print(f"{row_label(a, size)}, seed {config.seed} ({folder.name}):")
+            if (folder / "best.json").exists():
+                yield folder
+            else:
+                print("  not run here (generalize.py runs it)")
 
 
 def cached_verdict(path: Path, folder: Path,

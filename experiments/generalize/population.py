@@ -19,7 +19,6 @@ import numpy as np
 
 from emot.gep.genome import Population
 from emot.run import checkpoint, generalize, runner, targets
-from emot.run.sweep import key
 from emot.tasks import jumper
 
 
@@ -59,14 +58,8 @@ def main() -> None:
     driver.add_row_flags(p)
     p.add_argument("--top", type=int, default=10, help="print the best N individuals")
     a = p.parse_args()
-    for size in (int(s) for s in a.sizes.split(",")):
-        for config in driver.row_configs(a, size):
-            folder = a.root.resolve() / "runs" / key(config)
-            print(f"{driver.row_label(a, size)}, seed {config.seed} ({folder.name}):")
-            if not (folder / "best.json").exists():
-                print("  not run here (generalize.py runs it)")
-                continue
-            scan(folder, a.top)
+    for folder in driver.finished_runs(a):
+        scan(folder, a.top)
 
 
 if __name__ == "__main__":
