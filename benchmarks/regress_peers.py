@@ -174,15 +174,20 @@ def problem(p: dict, path: Path) -> RegressionProblem:
     return RegressionProblem(d[:, :1], d[:, 1], p["range"], p["precision"], p["relative"])
 
 
+def emot_command(p: dict, path: Path, runs: int, threads: int) -> list[str]:
+    """`emot regress` on the problem with the peers' budget (every generation run)."""
+    return [str(EMOT), "regress", str(path), "--target", "y", "--runs", str(runs),
+            "--threads", str(threads),
+            "--population", str(p["population"]), "--generations", str(p["generations"]),
+            "--head", str(p["head"]), "--genes", str(p["genes"]), "--mutation",
+            str(p["mutation"]), "--one-point", str(p["one_point"]), "--two-point",
+            str(p["two_point"]), "--selection-range", str(p["range"]), "--precision",
+            str(p["precision"]), "--fitness", "relative" if p["relative"] else "absolute",
+            "--all-generations", "--json"]
+
+
 def emot_whole(p: dict, path: Path, runs: int, threads: int) -> float:
-    cmd = [str(EMOT), "regress", str(path), "--target", "y", "--runs", str(runs),
-           "--threads", str(threads),
-           "--population", str(p["population"]), "--generations", str(p["generations"]),
-           "--head", str(p["head"]), "--genes", str(p["genes"]), "--mutation",
-           str(p["mutation"]), "--one-point", str(p["one_point"]), "--two-point",
-           str(p["two_point"]), "--selection-range", str(p["range"]), "--precision",
-           str(p["precision"]), "--fitness", "relative" if p["relative"] else "absolute",
-           "--all-generations", "--json"]
+    cmd = emot_command(p, path, runs, threads)
     times = []
     for _ in range(REPEATS):
         start = time.perf_counter()
