@@ -60,7 +60,7 @@ def add_start_flags(p: argparse.ArgumentParser) -> None:
 
 
 def add_row_flags(p: argparse.ArgumentParser) -> None:
-    """The flags that name a row's runs (this script's and failures.py's)."""
+    """The flags that name a row's runs (this script's, failures.py's, population.py's)."""
     p.add_argument("--sizes", default="0,1,4,8,16")
     p.add_argument("--seeds", default="1-10")
     p.add_argument("--population", type=int, default=None)
