@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import json
 from collections import Counter
+from pathlib import Path
 
 import generalize as driver  # this folder's driver: its runs and their flags
 import mujoco
@@ -54,7 +55,7 @@ def joint_speeds(model: mujoco.MjModel, time: np.ndarray, qvel: np.ndarray) -> s
     return "  ".join(parts)
 
 
-def report(folder, only: list[int] | None) -> None:
+def report(folder: Path, only: list[int] | None) -> None:
     run, best = generalize.load(folder)
     for gene in json.loads((folder / "best.json").read_text())["genes"]:
         print(f"    {gene['actuator']} = {gene['expression']}")

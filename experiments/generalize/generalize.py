@@ -132,18 +132,23 @@ def held_out(root: Path, config: cfg.RunConfig) -> dict | None:
 
 
 def _held_out(config: cfg.RunConfig, run: runner.Run, best: Population) -> dict:
+    return {"key": key(config), "seed": config.seed, "targets": config.targets,
+            **verdict(run, best)}
+
+
+def verdict(run: runner.Run, individual: Population) -> dict:
+    """One individual on the 20 held-out targets: successes by both notions, within 5 %,
+    median distance and median fastest joint over the last second."""
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
-    results = generalize.evaluate(run, best, points)
+    results = generalize.evaluate(run, individual, points)
     ms = [{k: np.asarray([v]) for k, v in r["measures"].items()} for r in results]
-    out = {"key": key(config), "seed": config.seed, "targets": config.targets,
-           "successes": int(sum(bool(r["success"]) for r in results)), "of": len(results),
-           "distance_median": float(np.median([r["measures"]["distance"] for r in results])),
-           # the old notion and the two numbers that tell why a target failed
-           "paper_successes": int(sum(bool(jumper.paper_success(m)[0]) for m in ms)),
-           "within_5": int(sum(r["measures"]["distance"] <= 0.05 for r in results)),
-           "still_median": float(np.median([r["measures"]["still"] for r in results]))}
-    return out
+    return {"successes": int(sum(bool(r["success"]) for r in results)), "of": len(results),
+            "distance_median": float(np.median([r["measures"]["distance"] for r in results])),
+            # the old notion and the two numbers that tell why a target failed
+            "paper_successes": int(sum(bool(jumper.paper_success(m)[0]) for m in ms)),
+            "within_5": int(sum(r["measures"]["distance"] <= 0.05 for r in results)),
+            "still_median": float(np.median([r["measures"]["still"] for r in results]))}
 
 
 def _get(h: dict, name: str, spec: str = "") -> str:

@@ -17,38 +17,24 @@ from pathlib import Path
 import generalize as driver  # this folder's driver: its runs and their flags
 import numpy as np
 
-from emot.gep.genome import Population
-from emot.run import checkpoint, generalize, runner, targets
-from emot.tasks import jumper
-
-
-def judge(run: runner.Run, individual: Population) -> dict:
-    """One individual on the held-out targets: successes by both notions, median distance
-    and median fastest joint over the last second."""
-    points = targets.held_out(run.character.model, run.config.target_site,
-                              run.config.target_radius)
-    results = generalize.evaluate(run, individual, points)
-    ms = [{k: np.asarray([v]) for k, v in r["measures"].items()} for r in results]
-    distance = np.array([r["measures"]["distance"] for r in results])
-    return {"successes": sum(bool(r["success"]) for r in results),
-            "old": sum(bool(jumper.paper_success(m)[0]) for m in ms),
-            "within_5": int((distance <= 0.05).sum()),
-            "distance": float(np.median(distance)),
-            "still": float(np.median([r["measures"]["still"] for r in results]))}
+from emot.run import checkpoint, generalize
 
 
 def scan(folder: Path, top: int) -> None:
     run, _ = generalize.load(folder)
     population = checkpoint.read(folder / "checkpoint").state.population
-    rows = [judge(run, population.take(np.array([i]))) for i in range(population.size)]
-    rows.sort(key=lambda r: (-r["successes"], -r["old"], r["distance"]))
+    rows = [driver.verdict(run, population.take(np.array([i])))
+            for i in range(population.size)]
+    rows.sort(key=lambda r: (-r["successes"], -r["paper_successes"], r["distance_median"]))
     for r in rows[:top]:
-        print(f"  animator-grade {r['successes']:2d}  old notion {r['old']:2d}  within 5 % "
-              f"{r['within_5']:2d}  median distance {100 * r['distance']:5.1f} %  median "
-              f"fastest joint {r['still']:.3g} rad/s")
-    steer_and_stop = sum(r["distance"] < 0.3 and r["still"] < 0.05 for r in rows)
+        print(f"  animator-grade {r['successes']:2d}  old notion {r['paper_successes']:2d}  "
+              f"within 5 % {r['within_5']:2d}  median distance "
+              f"{100 * r['distance_median']:5.1f} %  median fastest joint "
+              f"{r['still_median']:.3g} rad/s")
+    steer_and_stop = sum(r["distance_median"] < 0.3 and r["still_median"] < 0.05
+                         for r in rows)
     print(f"  of {len(rows)}: {sum(r['successes'] > 0 for r in rows)} animator-grade on any "
-          f"held-out target, {sum(r['old'] >= 16 for r in rows)} with >= 16 by the old "
+          f"held-out target, {sum(r['paper_successes'] >= 16 for r in rows)} with >= 16 by the old "
           f"notion, {steer_and_stop} that steer (median distance < 30 %) and stop (median "
           "fastest joint < 0.05 rad/s)")
 
