@@ -46,8 +46,12 @@ HERE = Path(__file__).resolve().parent
 
 
 def seeds(text: str) -> list[int]:
-    lo, _, hi = text.partition("-")
-    return list(range(int(lo), int(hi or lo) + 1))
+    """Seeds from "1-10", "3", "3,10" or "1-3,7"."""
+    out = []
+    for part in text.split(","):
+        lo, _, hi = part.partition("-")
+        out += range(int(lo), int(hi or lo) + 1)
+    return out
 
 
 def add_start_flags(p: argparse.ArgumentParser) -> None:

@@ -1,0 +1,67 @@
+"""experiments/generalize's variant models and probe: what their RESULTS claims rest on."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from emot.export import controller
+
+HERE = Path(__file__).resolve().parents[1] / "experiments" / "generalize"
+sys.path.insert(0, str(HERE))  # the experiment's scripts import each other by name
+
+import gate_probe  # noqa: E402
+import generalize as driver  # noqa: E402
+
+PACKAGED = Path(__file__).resolve().parents[1] / "src" / "emot" / "characters" / "jumper.xml"
+
+
+def _steps(model: mujoco.MjModel, target: tuple[float, float, float], controls: np.ndarray
+           ) -> tuple[np.ndarray, mujoco.MjData]:
+    model.site_pos[model.site("target").id] = target
+    data = mujoco.MjData(model)
+    qpos = []
+    for u in controls:
+        data.ctrl[:] = u
+        mujoco.mj_step(model, data)
+        qpos.append(data.qpos.copy())
+    return np.array(qpos), data
+
+
+def test_the_distance_sense_adds_no_force_and_is_the_distance() -> None:
+    """jumper_distance.xml moves as the packaged Jumper, bit for bit, and its `distance`
+    sensor is the distance from the base's underside to the target marker."""
+    packaged = mujoco.MjModel.from_xml_path(str(PACKAGED))
+    variant = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_distance.xml"))
+    controls = np.random.default_rng(3).uniform(-12, 12, (400, packaged.nu))
+    for target in ((1.6, 0.0, 0.005), (-1.0, 1.2, 0.005)):
+        a, _ = _steps(packaged, target, controls)
+        b, data = _steps(variant, target, controls)
+        assert np.array_equal(a, b)
+        mujoco.mj_forward(variant, data)
+        gap = data.site_xpos[variant.site("base_bottom").id] - np.array(target)
+        assert np.isclose(data.sensor("distance").data[0], np.linalg.norm(gap), atol=1e-12)
+        assert data.sensor("distance").data[0] > 0.5  # the lamp did not end on the target
+
+
+def test_the_gate_zeroes_every_command_within_its_radius() -> None:
+    """gate_probe.gated: the run's formulas behind `ifneg(|target|^2 - r^2, 0, ...)`,
+    which the portable controller (best.json's text) reads; radius 0 leaves them as is."""
+    content = {"genes": [{"actuator": "k0", "expression": "t + 2"},
+                         {"actuator": "k1", "expression": "-3.5"}]}
+    assert gate_probe.gated(content, 0.0) is content
+    terminals = {"t", "target[0]", "target[1]"}
+    gated = gate_probe.gated(content, 0.1)["genes"]
+    for gene, outside in zip(gated, (3.0, -3.5), strict=True):
+        expr = controller.parse_expression(gene["expression"], {"ifneg"}, terminals)
+        assert expr({"t": 1.0, "target[0]": 0.06, "target[1]": -0.07}) == 0.0  # 0.092 m
+        assert expr({"t": 1.0, "target[0]": 0.08, "target[1]": -0.07}) == outside  # 0.106
+
+
+def test_seed_lists() -> None:
+    assert driver.seeds("1-10") == list(range(1, 11))
+    assert driver.seeds("3,10") == [3, 10]
+    assert driver.seeds("1-3,7") == [1, 2, 3, 7]
