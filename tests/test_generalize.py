@@ -12,6 +12,7 @@ import pytest
 
 from emot.errors import EmotError
 from emot.gep.algorithm import GepConfig
+from emot.quality import Thresholds, describe, failing
 from emot.run import config as cfg
 from emot.run import generalize, runner, targets
 from emot.sim.model import load
@@ -91,12 +92,29 @@ def test_evaluate_command_writes_the_result_and_a_top_view(run, tmp_path):
     result = json.loads(out.read_text())
     assert result["format"] == "emot-evaluation/1" and len(result["targets"]) == 21
     assert result["judged"] == 21 and result["held_out"] == 20
+    limits = generalize.load(run)[0].task.quality
+    for line, r in zip([x for x in lines if " target (" in x], result["targets"],
+                       strict=True):  # why each failing target fails, by the task's limits
+        bad = failing(r["measures"], limits) if r["success"] is False else {}
+        assert ("motion quality fails: " + describe(bad, {}) in line) == bool(bad), line
+    assert any("motion quality fails: " in line for line in lines)  # the fixture's do
+    assert "motion quality, targets failing each measure: " in stdout
     root = ET.fromstring(out.with_suffix(".svg").read_text())  # well-formed SVG
     assert len(root.findall("{http://www.w3.org/2000/svg}circle")) == 22  # + the start
     code, _, err = emot("evaluate", run, "--target", "1.2,-0.8", "--out", out)
     assert code == 2 and "exists; give --force" in err
     code, _, err = emot("evaluate", run, "--target", "east", "--no-held-out")
     assert code == 2 and "--target wants X,Y" in err
+
+
+def test_failing_names_the_quality_measures_over_their_limits():
+    measures = {"distance": 0.4, "still": 6.3, "tilt": 3.0, "penetration": 0.014,
+                "chatter": 2.0}
+    assert failing(measures, Thresholds()) == {"still": 6.3, "penetration": 0.014,
+                                               "chatter": 2.0}  # at the limit fails
+    assert failing(measures, Thresholds(still=None, penetration=0.02, chatter=None)) == {}
+    assert describe(failing(measures, Thresholds(chatter=None)), {}) == \
+        "still 6.300 rad/s, penetration 1.40 cm"
 
 
 def test_the_report_shows_an_evaluation(run):

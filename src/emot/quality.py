@@ -223,6 +223,14 @@ def describe(quality: dict[str, float], verdicts: dict[str, bool | None]) -> str
                      for k, v in quality.items())
 
 
+def failing(measures: dict[str, float], thresholds: Thresholds) -> dict[str, float]:
+    """The quality measures among `measures` that fail their threshold, with their values
+    (the task's other measures, such as a distance, are not judged here)."""
+    judged = thresholds.judge({k: v for k, v in measures.items()
+                               if k in asdict(thresholds)})
+    return {k: float(measures[k]) for k, ok in judged.items() if ok is False}
+
+
 def verdict(quality: dict[str, float], thresholds: Thresholds) -> dict[str, Any]:
     """What a run folder and the log keep: values, pass/fail per measure, and whether every
     judged measure passes."""

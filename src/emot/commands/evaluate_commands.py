@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from collections import Counter
 from pathlib import Path
 
 from emot.errors import EmotError
@@ -64,6 +65,7 @@ def _perturbation(args: argparse.Namespace, config) -> tuple[float, float]:
 def evaluate(args: argparse.Namespace) -> int:
     import numpy as np
 
+    from emot.quality import describe, failing
     from emot.run import generalize, starts, targets
 
     if args.out is not None and args.out.exists() and not args.force:
@@ -87,17 +89,25 @@ def evaluate(args: argparse.Namespace) -> int:
              if yaw or noise else None)
     results = generalize.evaluate(run, best, points, begin)
     n_held = len(held) * args.starts
-    for i, r in enumerate(results):
+    why = [failing(r["measures"], run.task.quality)
+           if r["success"] is False and run.task.quality is not None else {}
+           for r in results]
+    for i, (r, bad) in enumerate(zip(results, why, strict=True)):
         kind = "held-out" if i < n_held else "yours"
         verdict = {True: "success", False: "no", None: "no success test"}[r["success"]]
         dist = (f", distance {100 * r['measures']['distance']:.1f} %"
                 if "distance" in r["measures"] else "")
         turned = f", start turned {r['start_yaw']:+.1f}°" if r.get("start_yaw") else ""
+        fails = f"; motion quality fails: {describe(bad, {})}" if bad else ""
         print(f"{kind} target ({r['target'][0]:.2f}, {r['target'][1]:.2f}){turned}: "
-              f"{verdict}{dist}")
+              f"{verdict}{dist}{fails}")
     judged = [r for r in results if r["success"] is not None]
     if judged:
         print(f"successes: {sum(r['success'] for r in judged)}/{len(judged)}")
+        counts = Counter(k for bad in why for k in bad)
+        if counts:
+            print("motion quality, targets failing each measure: "
+                  + ", ".join(f"{k} {n}" for k, n in counts.most_common()))
     paths = generalize.write(args.run, results, generalize.training_points(run),
                              np.array([*start, z]), n_held, args.out)
     print("wrote " + ", ".join(str(p) for p in paths))
