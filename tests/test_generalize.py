@@ -124,6 +124,19 @@ def test_the_report_shows_an_evaluation(run):
     assert code == 0, err
     page = report.render(run)
     assert "Other targets (emot evaluate)" in page and "of 1 targets reached" in page
+    code, _, err = emot("evaluate", run, "--force")  # the held-out set: some fail quality
+    assert code == 0, err
+    ev = json.loads((run / "evaluation.json").read_text())
+    limits = generalize.load(run)[0].task.quality
+    counts = {}
+    for r in ev["targets"]:
+        assert r["quality_failed"] == (failing(r["measures"], limits)
+                                       if r["success"] is False else {})
+        for k in r["quality_failed"]:
+            counts[k] = counts.get(k, 0) + 1
+    assert counts
+    line = ", ".join(f"{k} {n}" for k, n in sorted(counts.items(), key=lambda kv: -kv[1]))
+    assert f"Motion quality, targets failing each measure: {line}." in report.render(run)
 
 
 def test_worst_aggregate_scores_a_controller_by_its_worst_target(tmp_path):

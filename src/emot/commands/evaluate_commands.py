@@ -108,6 +108,8 @@ def evaluate(args: argparse.Namespace) -> int:
         if counts:
             print("motion quality, targets failing each measure: "
                   + ", ".join(f"{k} {n}" for k, n in counts.most_common()))
+    for r, bad in zip(results, why, strict=True):
+        r["quality_failed"] = bad  # the report reads why from evaluation.json
     paths = generalize.write(args.run, results, generalize.training_points(run),
                              np.array([*start, z]), n_held, args.out)
     print("wrote " + ", ".join(str(p) for p in paths))

@@ -11,6 +11,7 @@ from __future__ import annotations
 import html
 import json
 import tomllib
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -319,11 +320,14 @@ def evaluation_view(run: Path) -> str:
                 and np.isfinite(points).all()) or not results:
             raise ValueError
         svg = top_view(results, trained, start)
-    except (OSError, ValueError, KeyError, TypeError, IndexError):
+        failing = Counter(str(k) for r in ev["targets"] for k in r.get("quality_failed", {}))
+        why = ", ".join(f"{k} {n}" for k, n in failing.most_common())
+        why = why and f"<p>Motion quality, targets failing each measure: {html.escape(why)}.</p>"
+    except (OSError, ValueError, KeyError, TypeError, IndexError, AttributeError):
         raise EmotError(f"{path}: not an evaluation file (emot evaluate writes it)") from None
     return (f"<h2>Other targets (emot evaluate)</h2><p>{ok} of {judged} targets reached "
             f"with success ({held} of them the held-out set, never trained on). Green: "
-            "success, red: not, blue squares: trained on, black: the start.</p>" + svg)
+            f"success, red: not, blue squares: trained on, black: the start.</p>{why}" + svg)
 
 
 def _definitions(best: dict[str, Any]) -> str:
