@@ -1,0 +1,89 @@
+"""The figure of RESULTS.md: every run of the full rows on the 20 held-out targets, drawn from
+the cached verdicts (heldout/KEY.json; run generalize.py first).
+
+Left: held-out targets reached per run, by the old notion (within 10 %) and animator-grade.
+Right: where each run's controller ends — its median held-out distance against the median
+fastest joint over the last second — with the animator-grade corner shaded: a run there
+arrives and stands still; steering runs sit top left (they arrive and keep moving), runs
+that stand still bottom right.
+
+    .venv/bin/python experiments/generalize/figure.py [--out figures/heldout.png]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import generalize as driver  # this folder's driver: its runs and their flags
+import matplotlib.pyplot as plt
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROWS = (("--sizes", "0"), ("--sizes", "4"), ("--sizes", "4", "--population", "200"),
+        ("--sizes", "8"), ("--sizes", "16"))
+COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd")
+
+
+def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
+    """The row's label and the cached held-out verdict of each of its finished seeds."""
+    p = argparse.ArgumentParser()
+    driver.add_row_flags(p)
+    a = p.parse_args([*flags, "--seeds", "1-10", "--root", str(root)])
+    size = int(a.sizes)
+    found = [driver.held_out(root, c) for c in driver.row_configs(a, size)]
+    label = "1 (packaged)" if size == 0 else str(size)
+    if a.population:
+        label += f", pop. {a.population}"
+    return label, [h for h in found if h is not None]
+
+
+def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    rng = np.random.default_rng(0)  # horizontal jitter only, so equal dots stay apart
+    for x, ((label, hs), colour) in enumerate(zip(rows, COLOURS, strict=True)):
+        jitter = rng.uniform(-0.12, 0.12, len(hs))
+        old = np.array([h["paper_successes"] for h in hs])
+        grade = np.array([h["successes"] for h in hs])
+        left.scatter(x - 0.18 + jitter, old, color=colour, s=22)
+        left.scatter(x + 0.18 + jitter, grade, color=colour, marker="x", s=22)
+        left.hlines(old.mean(), x - 0.32, x - 0.04, color=colour, lw=2)
+        right.scatter([100 * h["distance_median"] for h in hs],
+                      [max(h["still_median"], 1e-4) for h in hs], color=colour, s=28,
+                      label=f"{label} ({len(hs)} runs)")
+    left.axhline(16, color="black", ls=":", lw=1)
+    left.text(len(rows) - 0.5, 16.3, "goal: 16 of 20", ha="right", fontsize=8)
+    left.set_xticks(range(len(rows)), [r[0] for r in rows], fontsize=8)
+    left.set_xlabel("training targets")
+    left.set_ylabel("held-out targets reached (of 20)")
+    left.set_ylim(-1, 21)
+    left.set_title("dots: within 10 % (old notion), line: mean; x: animator-grade",
+                   fontsize=9)
+    right.fill_between([0, 5], 1e-4, 0.05, color="#c7e9c0", label="animator-grade corner")
+    right.set_yscale("log")
+    right.set_xlim(0, 135)
+    right.set_ylim(1e-4, 30)
+    right.set_xlabel("median held-out distance (% of the start distance)")
+    right.set_ylabel("median fastest joint, last second (rad/s)")
+    right.legend(fontsize=7, loc="center", bbox_to_anchor=(0.45, 0.62))
+    right.set_title("where the controllers end: steering runs keep moving", fontsize=9)
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=90)
+    plt.close(fig)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--root", type=Path, default=HERE)
+    p.add_argument("--out", type=Path, default=HERE / "figures" / "heldout.png")
+    a = p.parse_args()
+    rows = [verdicts(flags, a.root.resolve()) for flags in ROWS]
+    draw(rows, a.out)
+    for label, hs in rows:
+        print(f"{label}: {len(hs)} runs")
+    print(f"wrote {a.out}")
+
+
+if __name__ == "__main__":
+    main()
