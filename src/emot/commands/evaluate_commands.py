@@ -65,7 +65,7 @@ def _perturbation(args: argparse.Namespace, config) -> tuple[float, float]:
 def evaluate(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from emot.quality import describe, failing
+    from emot.quality import failing
     from emot.run import generalize, starts, targets
 
     if args.out is not None and args.out.exists() and not args.force:
@@ -89,10 +89,24 @@ def evaluate(args: argparse.Namespace) -> int:
              if yaw or noise else None)
     results = generalize.evaluate(run, best, points, begin)
     n_held = len(held) * args.starts
-    why = [failing(r["measures"], run.task.quality)
-           if r["success"] is False and run.task.quality is not None else {}
-           for r in results]
-    for i, (r, bad) in enumerate(zip(results, why, strict=True)):
+    for r in results:  # why a target failed, for the lines below and the report
+        r["quality_failed"] = (failing(r["measures"], run.task.quality)
+                               if r["success"] is False and run.task.quality is not None
+                               else {})
+    _print(results, n_held)
+    paths = generalize.write(args.run, results, generalize.training_points(run),
+                             np.array([*start, z]), n_held, args.out)
+    print("wrote " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def _print(results: list[dict], n_held: int) -> None:
+    """One line per target (success, distance, the quality measures that fail), then the
+    totals."""
+    from emot.quality import describe
+
+    for i, r in enumerate(results):
+        bad = r["quality_failed"]
         kind = "held-out" if i < n_held else "yours"
         verdict = {True: "success", False: "no", None: "no success test"}[r["success"]]
         dist = (f", distance {100 * r['measures']['distance']:.1f} %"
@@ -104,13 +118,7 @@ def evaluate(args: argparse.Namespace) -> int:
     judged = [r for r in results if r["success"] is not None]
     if judged:
         print(f"successes: {sum(r['success'] for r in judged)}/{len(judged)}")
-        counts = Counter(k for bad in why for k in bad)
+        counts = Counter(k for r in results for k in r["quality_failed"])
         if counts:
             print("motion quality, targets failing each measure: "
                   + ", ".join(f"{k} {n}" for k, n in counts.most_common()))
-    for r, bad in zip(results, why, strict=True):
-        r["quality_failed"] = bad  # the report reads why from evaluation.json
-    paths = generalize.write(args.run, results, generalize.training_points(run),
-                             np.array([*start, z]), n_held, args.out)
-    print("wrote " + ", ".join(str(p) for p in paths))
-    return 0
