@@ -8,8 +8,8 @@ bearing turns until the target is straight ahead or behind, depending on the sig
 If the other joints' programs only needed the bearing pointed at the target, this would
 keep the steering and stop the bearing; if they hop on the scan's rhythm, nothing moves.
 
-    .venv/bin/python experiments/generalize/bearing_probe.py [--seeds 1,2,3,5,6,8]
-        [--targets 4] [--population 200]
+    .venv/bin/python experiments/generalize/bearing_probe.py --sizes 4 --population 200
+        --seeds 1-3,5-6,8 (the row flags of generalize.py name the runs)
 
 Reads the runs of generalize.py (runs/KEY/, not committed: run the row first).
 """
@@ -17,16 +17,13 @@ Reads the runs of generalize.py (runs/KEY/, not committed: run the row first).
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
+import generalize as driver  # this folder's driver: its runs and their flags
 import numpy as np
 
 from emot.gep.genome import Population
-from emot.run import config as cfg
 from emot.run import generalize, runner, targets
-from emot.run.sweep import key
 
-HERE = Path(__file__).resolve().parent
 GAINS = (-5.0, -2.0, -1.0, 1.0, 2.0, 5.0)
 
 
@@ -51,19 +48,15 @@ def row(run: runner.Run, pop: Population, points: np.ndarray, label: str) -> str
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--seeds", default="1,2,3,5,6,8")
-    p.add_argument("--targets", type=int, default=4)
-    p.add_argument("--population", type=int, default=200)
-    p.add_argument("--root", type=Path, default=HERE)
+    driver.add_row_flags(p)
     a = p.parse_args()
     print("| seed, bearing | held-out, animator-grade | within 5 % | within 10 % | median "
           "distance | median fastest joint, last s |\n" + "|---" * 6 + "|")
-    for seed in (int(s) for s in a.seeds.split(",")):
-        config = cfg.replace(cfg.RunConfig(), seed=seed, targets=a.targets,
-                             gep_population_size=a.population)
-        run, best = generalize.load(a.root / "runs" / key(config))
+    for folder in driver.finished_runs(a):
+        run, best = generalize.load(folder)
         points = targets.held_out(run.character.model, run.config.target_site,
                                   run.config.target_radius)
+        seed = run.config.seed
         print(row(run, best, points, f"{seed}, evolved"), flush=True)
         for gain in GAINS:
             print(row(run, pointing(run, best, gain), points, f"{seed}, {gain:+g} target[1]"),

@@ -7,14 +7,16 @@ none stops. This probe wraps each of a run's evolved formulas in an arrival gate
 (every command 0 while the target is within r metres of the bearing, horizontally, in the
 bearing's frame; the friction in the joints' gears then holds the lamp still), and judges the
 gated controller on the 20 held-out targets with the packaged Jumper's success. The gate is
-a program of the run's own function set (ifneg, add, sub, mul) and terminals — seven nodes
-on top of each formula, more than a head of 10 leaves — so the probe asks whether a
+a program of the run's own function set (ifneg, add, sub, mul) and terminals — eleven
+nodes on top of each formula (five functions, four terminals, two constants), more than a
+head of 10 leaves — so the probe asks whether a
 controller that steers AND stops exists next to what evolution found, not whether
 evolution finds it.
 
 The controller runs as the portable file does (best.json's formulas text, plain MuJoCo:
 emot.export.controller.PortableController); with r = 0 (no gate) the probe must reproduce
-the run's cached held-out verdict target for target, or it stops.
+emot's own held-out evaluation (generalize.evaluate, the batch simulation) measure for
+measure on every target, or it stops.
 
     .venv/bin/python experiments/generalize/gate_probe.py --sizes 8 --seeds 1 [--radii 0.05,0.1]
 
