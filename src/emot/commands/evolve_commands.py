@@ -63,6 +63,9 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--attempts", type=int, default=None, help="up to N independent runs "
                     "(seeds S, S+1000, ...; folders OUT, OUT-attempt2, ...) until one passes "
                     "the task's success; the artifacts are the passing one's (default 1)")
+    ev.add_argument("--start-from", type=Path, metavar="RUN", help="the first generation is "
+                    "the last population of the finished run RUN (two stages: evolve it on "
+                    "under another task, fitness or setting; the genomes must fit)")
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
@@ -101,7 +104,8 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           start_yaw=args.start_yaw, pose_noise=args.pose_noise,
                           starts=args.starts, aggregate=args.aggregate,
                           stop_on_success=True if args.stop_on_success else None,
-                          keep_passing=False if args.keep_fittest else None)
+                          keep_passing=False if args.keep_fittest else None,
+                          start_from=str(args.start_from) if args.start_from else None)
 
 
 def _pair(text: str | None) -> tuple[float, float] | None:
@@ -152,7 +156,7 @@ def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
              "task", "no_cache", "force", "targets", "target_site", "target_radius",
              "start_yaw", "pose_noise", "starts", "aggregate", "stop_on_success", "keep_fittest",
-             "attempts")
+             "attempts", "start_from")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "

@@ -29,7 +29,7 @@ MAX_TARGETS = 1000  # each target is one more simulation per individual
 # results cached before it existed are still found (and a new default is a new identity)
 ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0],
                "stop_on_success": False, "keep_passing": False, "start_yaw": 0.0,
-               "pose_noise": 0.0, "starts": 1, "aggregate": "mean"}
+               "pose_noise": 0.0, "starts": 1, "aggregate": "mean", "start_from": ""}
 MAX_POSE_NOISE = 1.0  # radians: a "small start-pose noise", not a new pose
 AGGREGATES = ("mean", "worst")  # how an individual's scenarios make one fitness
 
@@ -78,6 +78,10 @@ class RunConfig:
     # one fitness from an individual's scenarios: "mean" (the default), or "worst" (the
     # highest standardized fitness: a controller is as good as its worst target or start)
     aggregate: str = "mean"
+    # a finished run's folder: the first generation is its last population instead of a
+    # random one (two stages: evolve a population on under another task, fitness or setting;
+    # the genomes must fit: the same functions, terminals, head, constants and size)
+    start_from: str = ""
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
@@ -106,7 +110,7 @@ class RunConfig:
 
 
 def check(c: RunConfig) -> None:
-    for name in ("task", "character", "target_site", "aggregate"):
+    for name in ("task", "character", "target_site", "aggregate", "start_from"):
         if not isinstance(getattr(c, name), str):
             raise EmotError(f"{name} must be a string, not {str(getattr(c, name))[:40]!r}")
     if not c.functions or not all(isinstance(f, str) for f in c.functions):

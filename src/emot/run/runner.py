@@ -32,7 +32,7 @@ from emot.export.trajectory import trajectory_name
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, validate
-from emot.run import checkpoint, starts, targets, trust
+from emot.run import checkpoint, start_from, starts, targets, trust
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
 from emot.run.phenotypes import Evaluation, Evaluator
@@ -260,6 +260,9 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
     folder = Path(folder)
     # fail on bad input before touching the folder
     run = build(folder, config, task=task, executor=executor, workers=workers)
+    first = (start_from.population(Path(config.start_from), run.engine.spec,
+                                   config.gep.population_size)
+             if config.start_from else None)
     if task is None and config.task not in PACKAGED:
         trust.remember(Path(config.task))  # the user chose to run this file
     lock = prepare_folder(folder, force)
@@ -268,7 +271,9 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
         (folder / "model.xml").write_text(run.character.xml)
         (folder / "log.jsonl").write_text("")
         rng = np.random.default_rng(config.seed)
-        state = run.engine.init(rng)
+        state = run.engine.init(rng)  # drawn either way: a given start uses the same stream
+        if first is not None:
+            state = dataclasses.replace(state, population=first)
         run.files = checkpoint.digests(folder)
         checkpoint.write(folder / "checkpoint", checkpoint.Checkpoint(
             state, rng.bit_generator.state, None, run.files))

@@ -1,0 +1,92 @@
+"""Two stages: a run that starts from a finished run's last population (`start_from`)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from emot.errors import EmotError
+from emot.run import config as cfg
+from emot.run import runner
+from helpers import interrupted
+
+TINY = cfg.replace(cfg.RunConfig(), generations=3, duration=0.5, gep_population_size=8,
+                   keep_passing=False)
+
+
+@pytest.fixture(scope="module")
+def source(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.mktemp("stage1") / "run"
+    runner.evolve(TINY, folder)
+    return folder
+
+
+def _log(folder: Path) -> list[dict]:
+    return [json.loads(line) for line in (folder / "log.jsonl").read_text().splitlines()]
+
+
+def test_the_first_generation_is_the_sources_last(source, tmp_path):
+    """One generation from the source's last population, under the same context (phase 1):
+    the same fitness figures and the same delivered controller as the source's end."""
+    second = tmp_path / "stage2"
+    runner.evolve(cfg.replace(TINY, generations=1, start_from=str(source)), second)
+    theirs, ours = _log(source)[-1], _log(second)[0]
+    for name in ("best", "mean", "median", "best_normalized"):
+        assert ours[name] == theirs[name], name
+    a, b = (json.loads((f / "best.json").read_text()) for f in (source, second))
+    assert a["genes"] == b["genes"]
+    assert cfg.load_run(second).start_from == str(source)
+
+
+def test_a_second_stage_is_deterministic_and_resumes_exactly(source, tmp_path):
+    config = cfg.replace(TINY, seed=5, start_from=str(source), gep_mutation=0.05)
+    whole = tmp_path / "whole"
+    runner.evolve(config, whole)
+    cut = interrupted(config, tmp_path / "cut", after=1)
+    runner.resume(cut)
+    assert (whole / "best.json").read_text() == (cut / "best.json").read_text()
+    figures = ("generation", "best", "mean", "median", "best_measures")
+    assert [{k: line[k] for k in figures} for line in _log(whole)] == \
+        [{k: line[k] for k in figures} for line in _log(cut)]
+    # the cut run's checkpoint after generation 1 holds its own state: the source's file
+    # is not read again on resume
+    assert cfg.load_run(cut).start_from == str(source)
+
+
+def test_what_does_not_fit_is_one_clear_error(source, tmp_path):
+    def refused(**changes) -> str:
+        with pytest.raises(EmotError) as err:
+            runner.evolve(cfg.replace(TINY, start_from=str(source), **changes),
+                          tmp_path / "never")
+        assert not (tmp_path / "never").exists()  # refused before the folder is made
+        return str(err.value)
+
+    assert "give --population 8" in refused(gep_population_size=10)
+    assert "its functions (add, sub, mul, div, ifneg) are not this run's" in refused(
+        functions=("add", "sub", "mul"))
+    assert "genomes do not fit" in refused(head=7)
+    unfinished = interrupted(TINY, tmp_path / "unfinished", after=1)
+    with pytest.raises(EmotError, match="not a finished run"):
+        runner.evolve(cfg.replace(TINY, start_from=str(unfinished)), tmp_path / "never")
+
+
+def test_the_command_line_takes_a_start(source, tmp_path):
+    out = tmp_path / "cli"
+    proc = subprocess.run([sys.executable, "-m", "emot.cli", "evolve", "jumper",
+                           "--start-from", str(source), "--population", "9", "--out", str(out),
+                           "--quiet"], capture_output=True, text=True)
+    assert proc.returncode == 2 and "give --population 8" in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1 and not out.exists()
+
+
+def test_runs_from_before_start_from_read_as_a_random_start(source, tmp_path):
+    text = (source / "config.toml").read_text()
+    old = tmp_path / "old"
+    old.mkdir()
+    (old / "config.toml").write_text("\n".join(line for line in text.splitlines()
+                                               if not line.startswith("start_from")))
+    assert cfg.load_run(old).start_from == ""
