@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -12,6 +13,7 @@ import pytest
 from emot.errors import EmotError
 from emot.run import config as cfg
 from emot.run import runner
+from emot.run.sweep import key
 from helpers import interrupted
 
 TINY = cfg.replace(cfg.RunConfig(), generations=3, duration=0.5, gep_population_size=8,
@@ -81,6 +83,15 @@ def test_the_command_line_takes_a_start(source, tmp_path):
                            "--quiet"], capture_output=True, text=True)
     assert proc.returncode == 2 and "give --population 8" in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1 and not out.exists()
+
+
+def test_the_sweep_key_is_what_it_starts_from_not_where(source, tmp_path):
+    moved = tmp_path / "elsewhere"
+    shutil.copytree(source, moved)
+    here, there = (key(cfg.replace(TINY, start_from=str(f))) for f in (source, moved))
+    assert here == there != key(TINY)
+    (moved / "best.json").write_text((moved / "best.json").read_text() + " ")
+    assert key(cfg.replace(TINY, start_from=str(moved))) != here
 
 
 def test_runs_from_before_start_from_read_as_a_random_start(source, tmp_path):

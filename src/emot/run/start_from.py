@@ -11,6 +11,7 @@ checkpoints hold its own state, so it resumes without the source.
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -43,6 +44,19 @@ def population(source: Path, spec: GenomeSpec, size: int) -> Population:
         raise EmotError(f"--start-from {source}: its genomes do not fit this run's (head, "
                         f"genes or constants differ): {exc}") from None
     return pop
+
+
+def digest(source: Path) -> str:
+    """The identity of what a run starting from `source` starts with (its checkpoint, where
+    the population is, and its controller file), not of where the folder lies."""
+    h = hashlib.sha256()
+    for path in (Path(source) / "checkpoint" / checkpoint.NAME, Path(source) / "best.json"):
+        try:
+            h.update(path.read_bytes())
+        except OSError:
+            raise EmotError(f"--start-from {source}: not a finished run (no {path.name})"
+                            ) from None
+    return h.hexdigest()
 
 
 def _same(source: Path, what: str, theirs: tuple[str, ...], ours: tuple[str, ...]) -> None:

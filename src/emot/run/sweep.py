@@ -27,7 +27,7 @@ import tomli_w
 import emot.tasks as tasks_package
 from emot.errors import EmotError
 from emot.export.files import replacing
-from emot.run import checkpoint, runner
+from emot.run import checkpoint, runner, start_from
 from emot.run import config as cfg
 from emot.sim.model import load
 from emot.tasks.loader import PACKAGED, load_task
@@ -50,6 +50,8 @@ def key(config: cfg.RunConfig) -> str:
     for name, before in cfg.ADDED_LATER.items():
         if same[name] == before:
             del same[name]
+    if config.start_from:  # what the run starts from, wherever its folder lies
+        same["start_from"] = start_from.digest(Path(config.start_from))
     task = load_task(config.task)
     h = hashlib.sha256(tomli_w.dumps(same).encode())
     h.update(load(config.character or task.character, task.senses).xml.encode())
