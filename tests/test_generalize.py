@@ -98,7 +98,7 @@ def test_evaluate_command_writes_the_result_and_a_top_view(run, tmp_path):
         bad = failing(r["measures"], limits) if r["success"] is False else {}
         assert ("motion quality fails: " + describe(bad, {}) in line) == bool(bad), line
     assert any("motion quality fails: " in line for line in lines)  # the fixture's do
-    assert "motion quality, targets failing each measure: " in stdout
+    assert "motion quality, how many of the 21 fail each measure: " in stdout
     root = ET.fromstring(out.with_suffix(".svg").read_text())  # well-formed SVG
     assert len(root.findall("{http://www.w3.org/2000/svg}circle")) == 22  # + the start
     code, _, err = emot("evaluate", run, "--target", "1.2,-0.8", "--out", out)
@@ -136,7 +136,7 @@ def test_the_report_shows_an_evaluation(run):
             counts[k] = counts.get(k, 0) + 1
     assert counts
     line = ", ".join(f"{k} {n}" for k, n in sorted(counts.items(), key=lambda kv: -kv[1]))
-    assert f"Motion quality, targets failing each measure: {line}." in report.render(run)
+    assert f"Motion quality, how many of the 20 fail each measure: {line}." in report.render(run)
 
 
 def test_worst_aggregate_scores_a_controller_by_its_worst_target(tmp_path):

@@ -12,7 +12,7 @@ import pytest
 
 from emot.errors import EmotError
 from emot.run import config as cfg
-from emot.run import runner
+from emot.run import runner, start_from
 from emot.run.sweep import key
 from helpers import interrupted
 
@@ -59,18 +59,46 @@ def test_a_second_stage_is_deterministic_and_resumes_exactly(source, tmp_path):
     assert cfg.load_run(cut).start_from == str(source)
 
 
+def test_a_second_stage_needs_its_source_only_to_begin(source, tmp_path):
+    """Resumed, found by its key and re-keyed after the source is gone: the run recorded
+    what it started from (start_digest)."""
+    copy = tmp_path / "copy"
+    shutil.copytree(source, copy)
+    config = cfg.replace(TINY, seed=7, start_from=str(copy))
+    before = key(config)
+    cut = interrupted(config, tmp_path / "cut", after=1)
+    shutil.rmtree(copy)
+    runner.resume(cut)
+    stored = cfg.load_run(cut)
+    assert stored.start_digest and key(stored) == before
+    whole = tmp_path / "whole"
+    runner.evolve(cfg.replace(TINY, seed=7, start_from=str(source)), whole)
+    assert (whole / "best.json").read_text() == (cut / "best.json").read_text()
+    shutil.copytree(whole, copy)  # another run where the source was: not the start recorded
+    with pytest.raises(EmotError, match="not the one this config started from"):
+        runner.evolve(stored, tmp_path / "again")
+
+
+def test_function_symbols_are_the_same_functions(source, tmp_path):
+    run = runner.build(tmp_path / "x", cfg.replace(TINY, functions=("+", "-", "*", "/", "I")))
+    assert start_from.population(source, run.engine.spec, 8).size == 8
+
+
 def test_what_does_not_fit_is_one_clear_error(source, tmp_path):
     def refused(**changes) -> str:
         with pytest.raises(EmotError) as err:
-            runner.evolve(cfg.replace(TINY, start_from=str(source), **changes),
+            runner.evolve(cfg.replace(TINY, **{"start_from": str(source), **changes}),
                           tmp_path / "never")
         assert not (tmp_path / "never").exists()  # refused before the folder is made
         return str(err.value)
 
-    assert "give --population 8" in refused(gep_population_size=10)
+    assert "its population 8, this run's 10" in refused(gep_population_size=10)
     assert "its functions (add, sub, mul, div, ifneg) are not this run's" in refused(
         functions=("add", "sub", "mul"))
-    assert "genomes do not fit" in refused(head=7)
+    assert "its genomes do not fit this run's: its head 10, this run's 7" in refused(head=7)
+    assert "constants per gene 10, this run's 4" in refused(constants=4)
+    assert "no such folder" in refused(start_from=str(tmp_path / "nowhere"))
+    assert "is the run's own folder" in refused(start_from=str(tmp_path / "never"))
     unfinished = interrupted(TINY, tmp_path / "unfinished", after=1)
     with pytest.raises(EmotError, match="not a finished run"):
         runner.evolve(cfg.replace(TINY, start_from=str(unfinished)), tmp_path / "never")
@@ -81,17 +109,23 @@ def test_the_command_line_takes_a_start(source, tmp_path):
     proc = subprocess.run([sys.executable, "-m", "emot.cli", "evolve", "jumper",
                            "--start-from", str(source), "--population", "9", "--out", str(out),
                            "--quiet"], capture_output=True, text=True)
-    assert proc.returncode == 2 and "give --population 8" in proc.stderr
+    assert proc.returncode == 2 and "its population 8, this run's 9" in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1 and not out.exists()
 
 
 def test_the_sweep_key_is_what_it_starts_from_not_where(source, tmp_path):
+    """The key counts the source's population, not its folder's path or its files: a copy,
+    or a rerun on another thread count, is the same start; another population is not."""
     moved = tmp_path / "elsewhere"
     shutil.copytree(source, moved)
     here, there = (key(cfg.replace(TINY, start_from=str(f))) for f in (source, moved))
     assert here == there != key(TINY)
-    (moved / "best.json").write_text((moved / "best.json").read_text() + " ")
-    assert key(cfg.replace(TINY, start_from=str(moved))) != here
+    rerun = tmp_path / "rerun"
+    runner.evolve(cfg.replace(TINY, threads=1), rerun)
+    assert key(cfg.replace(TINY, start_from=str(rerun))) == here
+    other = tmp_path / "other"
+    runner.evolve(cfg.replace(TINY, seed=3), other)
+    assert key(cfg.replace(TINY, start_from=str(other))) != here
 
 
 def test_runs_from_before_start_from_read_as_a_random_start(source, tmp_path):
@@ -100,4 +134,4 @@ def test_runs_from_before_start_from_read_as_a_random_start(source, tmp_path):
     old.mkdir()
     (old / "config.toml").write_text("\n".join(line for line in text.splitlines()
                                                if not line.startswith("start_from")))
-    assert cfg.load_run(old).start_from == ""
+    assert cfg.load_run(old).start_from == "" and key(cfg.load_run(old)) == key(TINY)

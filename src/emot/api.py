@@ -67,8 +67,6 @@ def resolve(base: cfg.RunConfig, character: str | None, task: str | None,
                             f"{', '.join(PACKAGED)} or an MJCF file (.xml)")
     if task and task not in PACKAGED:
         task = str(Path(task).resolve())
-    if given.get("start_from"):
-        given["start_from"] = str(Path(given["start_from"]).resolve())
     return cfg.replace(base, task=task, character=resolved_character, **settings(**given))
 
 

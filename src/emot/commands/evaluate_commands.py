@@ -120,5 +120,5 @@ def _print(results: list[dict], n_held: int) -> None:
         print(f"successes: {sum(r['success'] for r in judged)}/{len(judged)}")
         counts = Counter(k for r in results for k in r["quality_failed"])
         if counts:
-            print("motion quality, targets failing each measure: "
+            print(f"motion quality, how many of the {len(judged)} fail each measure: "
                   + ", ".join(f"{k} {n}" for k, n in counts.most_common()))

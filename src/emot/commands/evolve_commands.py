@@ -105,7 +105,9 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           starts=args.starts, aggregate=args.aggregate,
                           stop_on_success=True if args.stop_on_success else None,
                           keep_passing=False if args.keep_fittest else None,
-                          start_from=str(args.start_from) if args.start_from else None)
+                          start_from=str(args.start_from) if args.start_from else None,
+                          # a config copied from a second stage names its own start
+                          start_digest="" if args.start_from else None)
 
 
 def _pair(text: str | None) -> tuple[float, float] | None:

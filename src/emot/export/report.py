@@ -320,9 +320,12 @@ def evaluation_view(run: Path) -> str:
                 and np.isfinite(points).all()) or not results:
             raise ValueError
         svg = top_view(results, trained, start)
-        failing = Counter(str(k) for r in ev["targets"] for k in r.get("quality_failed", {}))
+        failing = Counter(str(k) for r in ev["targets"]
+                          if isinstance(r.get("quality_failed"), dict)
+                          for k in r["quality_failed"])
         why = ", ".join(f"{k} {n}" for k, n in failing.most_common())
-        why = why and f"<p>Motion quality, targets failing each measure: {html.escape(why)}.</p>"
+        why = why and (f"<p>Motion quality, how many of the {len(results)} fail each measure: "
+                       f"{html.escape(why)}.</p>")
     except (OSError, ValueError, KeyError, TypeError, IndexError, AttributeError):
         raise EmotError(f"{path}: not an evaluation file (emot evaluate writes it)") from None
     return (f"<h2>Other targets (emot evaluate)</h2><p>{ok} of {judged} targets reached "
@@ -359,6 +362,9 @@ def _as_run(config: dict[str, Any], best: dict[str, Any]) -> dict[str, Any]:
     if not ran.get("threads"):
         ran["threads"] = "all cores"
     ran["timestep"] = f"{best['timestep']:g} s"
+    if not ran.get("start_from"):
+        ran["start_from"] = "a random population"
+        ran.pop("start_digest", None)
     return ran
 
 

@@ -29,7 +29,8 @@ MAX_TARGETS = 1000  # each target is one more simulation per individual
 # results cached before it existed are still found (and a new default is a new identity)
 ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0],
                "stop_on_success": False, "keep_passing": False, "start_yaw": 0.0,
-               "pose_noise": 0.0, "starts": 1, "aggregate": "mean", "start_from": ""}
+               "pose_noise": 0.0, "starts": 1, "aggregate": "mean", "start_from": "",
+               "start_digest": ""}
 MAX_POSE_NOISE = 1.0  # radians: a "small start-pose noise", not a new pose
 AGGREGATES = ("mean", "worst")  # how an individual's scenarios make one fitness
 
@@ -82,6 +83,7 @@ class RunConfig:
     # random one (two stages: evolve a population on under another task, fitness or setting;
     # the genomes must fit: the same functions, terminals, head, constants and size)
     start_from: str = ""
+    start_digest: str = ""  # what start_from held when the run began (emot.run.start_from)
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
@@ -110,7 +112,8 @@ class RunConfig:
 
 
 def check(c: RunConfig) -> None:
-    for name in ("task", "character", "target_site", "aggregate", "start_from"):
+    for name in ("task", "character", "target_site", "aggregate", "start_from",
+                 "start_digest"):
         if not isinstance(getattr(c, name), str):
             raise EmotError(f"{name} must be a string, not {str(getattr(c, name))[:40]!r}")
     if not c.functions or not all(isinstance(f, str) for f in c.functions):

@@ -260,9 +260,10 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
     folder = Path(folder)
     # fail on bad input before touching the folder
     run = build(folder, config, task=task, executor=executor, workers=workers)
-    first = (start_from.population(Path(config.start_from), run.engine.spec,
-                                   config.gep.population_size)
-             if config.start_from else None)
+    first = None
+    if config.start_from:
+        config, first = _second_stage(config, folder, run.engine.spec)
+        run.config = config
     if task is None and config.task not in PACKAGED:
         trust.remember(Path(config.task))  # the user chose to run this file
     lock = prepare_folder(folder, force)
@@ -280,6 +281,22 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
         return _loop(run, state, rng, hooks)
     finally:
         lock.release()
+
+
+def _second_stage(config: cfg.RunConfig, folder: Path, spec: GenomeSpec
+                  ) -> tuple[cfg.RunConfig, Population]:
+    """The population a run with `start_from` begins with, and its config as recorded: the
+    source's absolute path and its population's digest (which the run is keyed by)."""
+    source = Path(config.start_from).resolve()
+    if source == folder.resolve():
+        raise EmotError(f"--start-from {source} is the run's own folder; give another --out "
+                        "(the source is read, never replaced)")
+    first = start_from.population(source, spec, config.gep.population_size)
+    now = start_from.digest(source)
+    if config.start_digest and config.start_digest != now:
+        raise EmotError(f"--start-from {source}: its population is not the one this config "
+                        "started from (the folder was changed or replaced)")
+    return cfg.replace(config, start_from=str(source), start_digest=now), first
 
 
 def resume(folder: Path, hooks: tuple[Hook, ...] = (), task: Task | None = None,

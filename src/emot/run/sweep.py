@@ -51,7 +51,8 @@ def key(config: cfg.RunConfig) -> str:
         if same[name] == before:
             del same[name]
     if config.start_from:  # what the run starts from, wherever its folder lies
-        same["start_from"] = start_from.digest(Path(config.start_from))
+        same.pop("start_digest", None)
+        same["start_from"] = config.start_digest or start_from.digest(Path(config.start_from))
     task = load_task(config.task)
     h = hashlib.sha256(tomli_w.dumps(same).encode())
     h.update(load(config.character or task.character, task.senses).xml.encode())
