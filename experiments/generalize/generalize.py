@@ -168,11 +168,24 @@ def _interval(values: list[int]) -> str:
     return f"mean {v.mean():.1f} of 20 (95 % interval {lo:.1f}–{hi:.1f})"
 
 
+def add_sweep_flags(p: argparse.ArgumentParser) -> None:
+    """How the runs are got: run (in --workers processes) or only read from the cache."""
+    p.add_argument("--workers", type=int, default=1)
+    p.add_argument("--report", action="store_true", help="only report what is cached")
+
+
+def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
+              ) -> list[dict | None]:
+    """Each run's summary: the cached one (--report: None where there is none), else run."""
+    if a.report:
+        return [cached(root, c) for c in configs]
+    return run_sweep(configs, root, workers=a.workers)
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_row_flags(p)
-    p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--report", action="store_true", help="only report what is cached")
+    add_sweep_flags(p)
     a = p.parse_args()
     root = a.root.resolve()
     print("| training targets | seed | trained-on success | held-out, animator-grade (of 20) "
@@ -180,11 +193,9 @@ def main() -> None:
           "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
     for size in (int(s) for s in a.sizes.split(",")):
         configs = row_configs(a, size)
-        summaries = ([cached(root, c) for c in configs] if a.report
-                     else run_sweep(configs, root, workers=a.workers))
         counts, old = [], []
         label = row_label(a, size)
-        for c, s in zip(configs, summaries, strict=True):
+        for c, s in zip(configs, summaries(a, root, configs), strict=True):
             h = held_out(root, c) if s else None
             if not s or not h:
                 continue

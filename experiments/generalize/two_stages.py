@@ -23,7 +23,7 @@ from pathlib import Path
 import generalize as driver  # this folder's driver: its runs and their flags
 
 from emot.run import config as cfg
-from emot.run.sweep import cached, key, run_sweep
+from emot.run.sweep import key
 
 
 def stages(a: argparse.Namespace, size: int) -> list[tuple[cfg.RunConfig, cfg.RunConfig]]:
@@ -53,8 +53,7 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     driver.add_row_flags(p)
     p.add_argument("--first-task", default="jumper", help="the first stage's task")
-    p.add_argument("--workers", type=int, default=1)
-    p.add_argument("--report", action="store_true", help="only report what is cached")
+    driver.add_sweep_flags(p)
     a = p.parse_args()
     root = a.root.resolve()
     print("| seed | first stage: animator-grade / old notion / median distance / fastest "
@@ -62,10 +61,8 @@ def main() -> None:
           "distance | median fastest joint, last s | CPU |\n" + "|---" * 8 + "|")
     for size in (int(s) for s in a.sizes.split(",")):
         pairs = stages(a, size)
-        seconds = [s for _, s in pairs]
-        summaries = ([cached(root, c) for c in seconds] if a.report
-                     else run_sweep(seconds, root, workers=a.workers))
-        for (first, second), summary in zip(pairs, summaries, strict=True):
+        done = driver.summaries(a, root, [s for _, s in pairs])
+        for (first, second), summary in zip(pairs, done, strict=True):
             if summary:
                 print(row(root, first, second, summary), flush=True)
 
