@@ -7,14 +7,16 @@ evolve with the paper's parameters (Table 2) and judge the best on the 20 held-o
 
     .venv/bin/python experiments/generalize/generalize.py [--sizes 0,1,4,8,16] [--seeds 1-10]
         [--population N] [--functions add,sub,mul,div,ifneg,abs,sqrt] [--start-yaw DEG]
-        [--pose-noise RAD] [--starts N] [--aggregate worst] [--task FILE] [--workers 2]
+        [--pose-noise RAD] [--starts N] [--aggregate worst] [--selection lexicase]
+        [--task FILE] [--workers 2]
         [--report]
 
 `--functions` evolves with another function set (default: the paper's + - * / IfNeg; rows
 labelled with it).
 
 `--aggregate worst` scores a controller by its worst training target instead of the mean
-(`emot evolve --aggregate`; rows labelled with it).
+(`emot evolve --aggregate`; rows labelled with it). `--selection lexicase` chooses parents
+by epsilon-lexicase on the training targets' own scores (`emot evolve --selection`).
 
 `--task` evolves with a fitness variant (a task file with the Jumper's measures and success,
 e.g. `variants/jumper_still.py`; rows labelled with its name).
@@ -36,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
+from emot.gep.algorithm import SELECTIONS
 from emot.gep.genome import Population
 from emot.run import config as cfg
 from emot.run import generalize, runner, targets
@@ -72,6 +75,8 @@ def add_row_flags(p: argparse.ArgumentParser) -> None:
                    help="the function set, comma-separated (emot gep functions)")
     p.add_argument("--aggregate", choices=cfg.AGGREGATES, default="mean",
                    help="one fitness from the training targets' scores")
+    p.add_argument("--selection", choices=SELECTIONS, default="tournament",
+                   help="how parents are chosen (lexicase: on each target's own score)")
     p.add_argument("--task", default="jumper", help="the task: jumper or a variant's file "
                    "(its measures and success must be the Jumper's)")
     add_start_flags(p)
@@ -85,7 +90,8 @@ def row_configs(a: argparse.Namespace, size: int) -> list[cfg.RunConfig]:
     return [cfg.replace(cfg.RunConfig(), task=a.task, seed=s, targets=size,
                         gep_population_size=a.population, start_yaw=a.start_yaw,
                         pose_noise=a.pose_noise, starts=a.starts,
-                        functions=tuple(a.functions.split(",")), aggregate=a.aggregate)
+                        functions=tuple(a.functions.split(",")), aggregate=a.aggregate,
+                        gep_selection=a.selection)
             for s in seeds(a.seeds)]
 
 
@@ -96,6 +102,7 @@ def row_label(a: argparse.Namespace, size: int) -> str:
         f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
         else "") + (f", population {a.population}" if a.population else "") + (
         f", {a.aggregate} target" if a.aggregate != "mean" else "") + (
+        f", {a.selection}" if a.selection != "tournament" else "") + (
         f", {Path(a.task).stem}" if a.task != "jumper" else "")
 
 

@@ -23,7 +23,7 @@ from emot.tasks.loader import PACKAGED, load_task
 # the CLI's option names -> RunConfig fields (gep_ prefix: GepConfig fields)
 _CLI_NAMES = {"population": "gep_population_size", "generations": "generations",
               "head": "head", "seed": "seed", "duration": "duration", "threads": "threads",
-              "cache": "cache"}
+              "cache": "cache", "selection": "gep_selection"}
 ARTIFACTS = {"video": "mp4", "glb": "glb", "report": "report"}  # opt-out flags -> formats
 
 

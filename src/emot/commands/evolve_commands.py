@@ -53,6 +53,11 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--aggregate", choices=("mean", "worst"), help="one fitness from the "
                     "scenarios' scores (many --targets or --starts): their mean (default) "
                     "or the worst")
+    ev.add_argument("--selection", choices=("tournament", "roulette", "lexicase"),
+                    help="how parents are chosen: a tournament of 6 on the fitness (default, "
+                    "the paper's), roulette, or epsilon-lexicase on each scenario's own "
+                    "score (many --targets or --starts: keeps controllers that do best on "
+                    "some scenarios)")
     ev.add_argument("--stop-on-success", action="store_true", help="stop at the first "
                     "generation in which a controller passes the task's success and keep "
                     "the fittest of those (default: evolve every generation)")
@@ -103,6 +108,7 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           target_radius=_pair(args.target_radius),
                           start_yaw=args.start_yaw, pose_noise=args.pose_noise,
                           starts=args.starts, aggregate=args.aggregate,
+                          selection=args.selection,
                           stop_on_success=True if args.stop_on_success else None,
                           keep_passing=False if args.keep_fittest else None,
                           start_from=str(args.start_from) if args.start_from else None,
@@ -157,8 +163,8 @@ def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     """--resume continues the run as configured: a setting beside it would be ignored."""
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
              "task", "no_cache", "force", "targets", "target_site", "target_radius",
-             "start_yaw", "pose_noise", "starts", "aggregate", "stop_on_success", "keep_fittest",
-             "attempts", "start_from")
+             "start_yaw", "pose_noise", "starts", "aggregate", "selection", "stop_on_success",
+             "keep_fittest", "attempts", "start_from")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "

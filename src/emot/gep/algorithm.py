@@ -5,7 +5,8 @@ population and the generation. Every random draw comes from the `np.random.Gener
 in, so the same seed and the same fitness values give the same populations.
 
 One `tell` is one reproduction (Ferreira 2001, Fig. 3.4): the best `elites` individuals are
-cloned unchanged; the others are selected (tournament or roulette) and then modified by the
+cloned unchanged; the others are selected (tournament, roulette, or lexicase over the fitness
+cases' own scores) and then modified by the
 operators in Ferreira's order: mutation, IS, RIS, gene transposition, one-point, two-point and
 gene recombination, then the GEP-RNC operators (Dc mutation, Dc-specific IS, constant
 mutation, constant tuning). Each operator runs at its own rate on the selected chromosomes.
@@ -25,7 +26,8 @@ from emot.gep import mutation, rand, recombination, selection, transposition
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, random_population
 
-SELECTIONS = ("tournament", "roulette")
+SELECTIONS = ("tournament", "roulette", "lexicase")
+SELECTION_CODES = {name: i for i, name in enumerate(SELECTIONS)}  # as the kernel reads it
 
 
 @dataclass(frozen=True)
@@ -136,36 +138,54 @@ class Engine:
         return state.population
 
     def tell(self, rng: np.random.Generator, state: GepState, standardized: np.ndarray,
-             weights: np.ndarray | None = None) -> GepState:
+             weights: np.ndarray | None = None, cases: np.ndarray | None = None
+             ) -> GepState:
         """Reproduce from standardized fitness (lower is better; non-finite counts as worst).
 
         Selection reads `weights` (non-negative, higher is better) when given, e.g. Ferreira's
         raw fitness for roulette; by default the normalized adjusted fitness (EMOT eq. 4).
+        Lexicase reads `cases` instead: each fitness case's standardized score [P, S], of
+        which `standardized` is the aggregate (the elites are the aggregate's best).
         """
-        return self._tell(_tell_kernel, rng, state, standardized, weights)
+        return self._tell(_tell_kernel, rng, state, standardized, weights, cases)
 
     def tell_stepwise(self, rng: np.random.Generator, state: GepState,
-                      standardized: np.ndarray, weights: np.ndarray | None = None) -> GepState:
+                      standardized: np.ndarray, weights: np.ndarray | None = None,
+                      cases: np.ndarray | None = None) -> GepState:
         """`tell` with the fused kernel's own source run by Python, which calls the
         selection and operator kernels one by one on one stream: the oracle of `tell`."""
-        return self._tell(_tell_kernel.py_func, rng, state, standardized, weights)
+        return self._tell(_tell_kernel.py_func, rng, state, standardized, weights, cases)
 
     def _tell(self, kernel, rng: np.random.Generator, state: GepState,
-              standardized: np.ndarray, weights: np.ndarray | None) -> GepState:
+              standardized: np.ndarray, weights: np.ndarray | None,
+              cases: np.ndarray | None) -> GepState:
         pop = state.population
         std = _checked_fitness(standardized, pop.size)
         if weights is None:
             weights = normalized(adjusted(std))
         c, spec = self.config, self.spec
+        cases, eps = _lexicase_cases(c.selection, cases, pop.size)
         elites = np.argsort(std, kind="stable")[: c.elites]
         lo, hi = spec.constant_range
         genes, dc, consts = kernel(
             rand.seed_from(rng), pop.genes, pop.dc, pop.constants,
-            np.ascontiguousarray(weights, np.float64), elites,
-            c.selection == "tournament", c.tournament_size, spec.head, spec.n_functions,
+            np.ascontiguousarray(weights, np.float64), cases, eps, elites,
+            SELECTION_CODES[c.selection], c.tournament_size, spec.head, spec.n_functions,
             spec.n_symbols, spec.head_function_probability, spec.n_constants, lo, hi,
             spec.integer_constants, self._rates, self._lengths, c.tuning_scale)
         return GepState(Population(genes, dc, consts), state.generation + 1)
+
+
+def _lexicase_cases(method: str, cases: np.ndarray | None, size: int
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """The per-case scores and epsilons lexicase reads (empty for the other selections)."""
+    if method != "lexicase":
+        return np.zeros((0, 0)), np.zeros(0)
+    if cases is None:
+        raise EmotError("lexicase selection needs each fitness case's score (cases=...); "
+                        "use tournament or roulette where there is one fitness per individual")
+    cases = selection.checked_cases(cases, size)
+    return cases, selection.case_epsilon(cases)
 
 
 def _checked_fitness(standardized: np.ndarray, size: int) -> np.ndarray:
@@ -205,15 +225,17 @@ def _modify(kernel, rng: np.random.Generator, spec: GenomeSpec, c: GepConfig,
 
 
 @numba.njit(cache=True)
-def _tell_kernel(state, genes, dc, constants, weights, elites, tournament, tournament_size,
-                 head, n_functions, n_symbols, fprob, n_constants, lo, hi, integer, rates,
-                 lengths, tuning_scale):
+def _tell_kernel(state, genes, dc, constants, weights, cases, eps, elites, selection_code,
+                 tournament_size, head, n_functions, n_symbols, fprob, n_constants, lo, hi,
+                 integer, rates, lengths, tuning_scale):
     n_pop = genes.shape[0]
     n = n_pop - elites.shape[0]
-    if tournament:
+    if selection_code == 0:
         parents = selection.tournament_kernel(state, weights, n, tournament_size)
-    else:
+    elif selection_code == 1:
         parents = selection.roulette_kernel(state, weights, n)
+    else:
+        parents = selection.lexicase_kernel(state, cases, eps, n)
     order = np.concatenate((elites, parents))
     new_genes, new_dc, new_constants = genes[order], dc[order], constants[order]
     k = elites.shape[0]

@@ -123,6 +123,12 @@ class RegressionRun:
     best_per_generation: tuple[float, ...]
 
 
+def _check_selection(engine: Engine) -> None:
+    if engine.config.selection not in ("tournament", "roulette"):
+        raise EmotError(f"symbolic regression selects by tournament or roulette over Ferreira's "
+                        f"fitness, not {engine.config.selection!r}")
+
+
 def run_regression(rng: np.random.Generator, engine: Engine, problem: RegressionProblem,
                    generations: int, stop_on_success: bool = True) -> RegressionRun:
     """Evolve for `generations` reproductions (generation 0 is the initial population).
@@ -130,6 +136,7 @@ def run_regression(rng: np.random.Generator, engine: Engine, problem: Regression
     The whole run is one compiled call (`run_regression_stepwise`, one Python step per
     generation, is its oracle): the same draws from `rng`, the same result, and `rng` left
     where the stepwise run leaves it."""
+    _check_selection(engine)
     state = engine.init(rng)
     saved = rng.bit_generator.state
     seeds = np.asarray(rng.bit_generator.random_raw(max(generations, 1)), np.uint64)
@@ -166,6 +173,8 @@ def _run_kernel(seeds, genes, dc, constants, has_constants, generations, stop_on
     """run_regression_stepwise's loop, generation for generation: returns (generations
     evaluated, first successful generation or -1); writes history and the best."""
     fit = np.empty(genes.shape[0])
+    selection_code = 0 if tournament else 1  # tournament or roulette (SELECTION_CODES)
+    no_cases, no_eps = np.zeros((0, 0)), np.zeros(0)  # lexicase's, unused here
     no_dc = np.zeros((genes.shape[0], genes.shape[1], 1), np.int16)  # fitness needs one slot
     no_constants = np.zeros((genes.shape[0], genes.shape[1], 1))
     best_fit, success = -np.inf, -1
@@ -189,9 +198,9 @@ def _run_kernel(seeds, genes, dc, constants, has_constants, generations, stop_on
             elites = np.argsort(std, kind="mergesort")[:n_elites]  # stable, as tell's
             state = np.array([seeds[generation]], np.uint64)
             genes, dc, constants = _tell_kernel(
-                state, genes, dc, constants, fit.copy(), elites, tournament, tournament_size,
-                head, n_functions, n_symbols, fprob, n_constants, lo, hi, integer, rates,
-                lengths, tuning_scale)
+                state, genes, dc, constants, fit.copy(), no_cases, no_eps, elites,
+                selection_code, tournament_size, head, n_functions, n_symbols, fprob,
+                n_constants, lo, hi, integer, rates, lengths, tuning_scale)
     return generations + 1, success
 
 
@@ -219,6 +228,7 @@ def run_regression_stepwise(rng: np.random.Generator, engine: Engine,
                             stop_on_success: bool = True) -> RegressionRun:
     """One Python step per generation through the engine's public ask/tell (the oracle of
     `run_regression`)."""
+    _check_selection(engine)
     state = engine.init(rng)
     best, best_fit, success, history, evaluations = None, -np.inf, None, [], 0
     tolerance = 1e-9 * problem.max_fitness

@@ -32,6 +32,7 @@ class Evaluation:
     cache_hits: int
     warnings: dict[str, int] = field(default_factory=dict)  # MuJoCo warning -> simulations
     passed: np.ndarray | None = None  # who passes the task's success: runner.successes, once
+    cases: np.ndarray | None = None  # [P, S] each scenario's standardized fitness (lexicase)
 
 
 @dataclass
@@ -79,13 +80,13 @@ class Evaluator:
             raise UserTaskError(f"task {self.task.name!r}, generation {context.generation}: "
                                 f"score() raised {type(exc).__name__}: {exc}") from exc
         fitness = check_fitness(self.task, raw_fitness, status == 0, context.generation)
-        fitness = fitness.reshape(-1, n_scen)
-        fitness = fitness.max(axis=1) if self.aggregate == "worst" else fitness.mean(axis=1)
+        cases = fitness.reshape(-1, n_scen)
+        fitness = cases.max(axis=1) if self.aggregate == "worst" else cases.mean(axis=1)
         if not self.use_cache:
             cache.clear()
         return Evaluation(fitness, {n: v.reshape(-1, n_scen) for n, v in measures.items()},
                           status.reshape(-1, n_scen), len(new), population.size - len(new),
-                          self._last_warnings)
+                          self._last_warnings, cases=cases)
 
     def _job_template(self, generation: int) -> Job:
         """What every worker needs besides its chunk of programs."""

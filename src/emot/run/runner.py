@@ -382,7 +382,7 @@ def _loop(run: Run, state: GepState, rng: np.random.Generator, hooks: tuple[Hook
             for hook in hooks:
                 hook(line)
             return finish(run, deliver(run, pop, ev, best, context, keeper))
-        state = run.engine.tell(rng, state, ev.fitness)
+        state = run.engine.tell(rng, state, ev.fitness, cases=ev.cases)
         checkpoint.write(run.folder / "checkpoint", checkpoint.Checkpoint(
             state, rng.bit_generator.state, line, run.files, keeper))
         _append_log(run.folder, line)
