@@ -57,6 +57,16 @@ def test_keep_fittest_is_a_setting_of_the_run(tmp_path):
     assert code == 2 and "drop --keep-fittest" in err
 
 
+def test_lexicase_is_a_setting_of_the_run(tmp_path):
+    code, _, err = emot("evolve", "jumper", *QUICK, "--targets", "3", "--selection",
+                        "lexicase", "--out", tmp_path / "a")
+    assert code == 0, err
+    assert 'selection = "lexicase"' in (tmp_path / "a" / "config.toml").read_text()
+    code, _, err = emot("evolve", "--resume", "--selection", "lexicase", "--out",
+                        tmp_path / "a")
+    assert code == 2 and "drop --selection" in err
+
+
 def _with_success(task, rule: str):
     task.write_text(task.read_text().replace("duration=0.3)", f"duration=0.3, success={rule})"))
     return task
