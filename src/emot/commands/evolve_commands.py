@@ -53,9 +53,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--aggregate", choices=("mean", "worst"), help="one fitness from the "
                     "scenarios' scores (many --targets or --starts): their mean (default) "
                     "or the worst")
+    # emot.gep.algorithm.SELECTIONS (tested), named here: the CLI starts without numba
     ev.add_argument("--selection", choices=("tournament", "roulette", "lexicase"),
-                    help="how parents are chosen: a tournament of 6 on the fitness (default, "
-                    "the paper's), roulette, or epsilon-lexicase on each scenario's own "
+                    help="how parents are chosen: a tournament on the fitness (default, the "
+                    "paper's, of 6), roulette, or epsilon-lexicase on each scenario's own "
                     "score (many --targets or --starts: keeps controllers that do best on "
                     "some scenarios)")
     ev.add_argument("--stop-on-success", action="store_true", help="stop at the first "

@@ -27,7 +27,8 @@ from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, random_population
 
 SELECTIONS = ("tournament", "roulette", "lexicase")
-SELECTION_CODES = {name: i for i, name in enumerate(SELECTIONS)}  # as the kernel reads it
+TOURNAMENT, ROULETTE, LEXICASE = 0, 1, 2  # each selection's code in the compiled kernels
+SELECTION_CODES = {"tournament": TOURNAMENT, "roulette": ROULETTE, "lexicase": LEXICASE}
 
 
 @dataclass(frozen=True)
@@ -230,9 +231,9 @@ def _tell_kernel(state, genes, dc, constants, weights, cases, eps, elites, selec
                  integer, rates, lengths, tuning_scale):
     n_pop = genes.shape[0]
     n = n_pop - elites.shape[0]
-    if selection_code == 0:
+    if selection_code == TOURNAMENT:
         parents = selection.tournament_kernel(state, weights, n, tournament_size)
-    elif selection_code == 1:
+    elif selection_code == ROULETTE:
         parents = selection.roulette_kernel(state, weights, n)
     else:
         parents = selection.lexicase_kernel(state, cases, eps, n)

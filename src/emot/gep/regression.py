@@ -17,7 +17,7 @@ import numba
 import numpy as np
 
 from emot.errors import EmotError
-from emot.gep.algorithm import Engine, _tell_kernel
+from emot.gep.algorithm import ROULETTE, TOURNAMENT, Engine, _tell_kernel
 from emot.gep.evaluate import apply, case_work, evaluate_cases, gene_cases, link
 from emot.gep.fitness import ferreira_fitness, ferreira_one
 from emot.gep.genome import Population
@@ -173,7 +173,7 @@ def _run_kernel(seeds, genes, dc, constants, has_constants, generations, stop_on
     """run_regression_stepwise's loop, generation for generation: returns (generations
     evaluated, first successful generation or -1); writes history and the best."""
     fit = np.empty(genes.shape[0])
-    selection_code = 0 if tournament else 1  # tournament or roulette (SELECTION_CODES)
+    selection_code = TOURNAMENT if tournament else ROULETTE
     no_cases, no_eps = np.zeros((0, 0)), np.zeros(0)  # lexicase's, unused here
     no_dc = np.zeros((genes.shape[0], genes.shape[1], 1), np.int16)  # fitness needs one slot
     no_constants = np.zeros((genes.shape[0], genes.shape[1], 1))

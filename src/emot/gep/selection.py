@@ -101,6 +101,8 @@ def lexicase_kernel(state, cases, eps, n):
                 if cases[pool[i], c] <= bound:
                     pool[kept] = pool[i]
                     kept += 1
+            if kept == 0:  # NaN scores (checked_cases makes them inf): keep the pool
+                break
             size = kept
         out[k] = pool[rand.integers(state, 0, size)]
     return out
@@ -126,7 +128,8 @@ def lexicase(rng: np.random.Generator, cases: np.ndarray, n: int) -> np.ndarray:
 
 
 def checked_cases(cases: np.ndarray, size: int | None = None) -> np.ndarray:
-    """`cases` as a C-contiguous float64 [P, S] with non-finite scores as inf."""
+    """`cases` as a C-contiguous float64 [P, S] with non-finite scores (NaN, -inf too) as
+    inf: failed, as the aggregate fitness counts them."""
     arr = np.asarray(cases, np.float64)
     if arr.ndim != 2 or arr.shape[1] < 1 or (size is not None and arr.shape[0] != size):
         want = f"({size}, cases)" if size is not None else "(population, cases)"

@@ -115,6 +115,10 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
         task = dataclasses.replace(task, scenarios=starts.perturb(each, drawn))
     if new_run:
         _note_integrator(character.model)
+    if config.gep.selection == "lexicase" and len(task.scenarios) < 2:
+        raise EmotError("lexicase selection chooses parents on each scenario's own score, and "
+                        "this task has one scenario: add --targets N or --starts N, or use "
+                        "--selection tournament")
     spec = GenomeSpec(config.functions, character.terminals, head=config.head,
                       n_genes=character.model.nu, n_constants=config.constants,
                       constant_range=config.constant_range,
