@@ -1,0 +1,149 @@
+"""A bearing that points, from the first generation: evolve the legs only (#15, a pilot).
+
+Every steering controller the rows found scans: its bearing turns all run and the legs kick
+when it points at the target (bearing_probe.py). A pointing bearing handed to those legs
+stops them; a controller that points and then hops is a different program, and evolution
+would have to find both halves together. Here the first half is given: every individual's
+bearing gene is `gain * target[1]` (a velocity motor turning the bearing until the target
+lies straight ahead, then, with the target's sideways coordinate near 0 and the gears'
+friction, still) at the start and after every reproduction, so selection and the operators
+work on the legs' and the head's genes alone. Their task is then the packaged one seen from
+the bearing: hop straight ahead by as much as the target's distance says, and stop — the
+single-target task, which 5 of 10 runs solve animator-grade, with the distance an input.
+
+The runs are the rows' own (generalize.py's settings, seeds and training targets; the
+packaged fitness, measures and success); only the bearing's gene is held. Judged on the 20
+held-out targets as every row is (generalize.verdict).
+
+    .venv/bin/python experiments/generalize/pinned_bearing.py --sizes 4 --seeds 101-104
+        [--gain 2] [--workers 2] [--report]
+
+Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
+verdicts in heldout/pinned+GAIN-KEY.json. A run cut short starts again from nothing (the
+pin lives in this script's engine, which `emot resume` does not know).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import shutil
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import generalize as driver  # this folder's driver: its runs and their flags
+import numpy as np
+
+from emot.gep.algorithm import Engine, GepState
+from emot.gep.genome import Population
+from emot.run import checkpoint, runner, sweep
+from emot.run import config as cfg
+
+
+@dataclasses.dataclass(frozen=True)
+class PinnedEngine:
+    """An engine whose every population has gene 0 (the bearing) = `gain * target[1]`."""
+
+    engine: Engine
+    gain: float
+
+    @property
+    def spec(self) -> Any:
+        return self.engine.spec
+
+    def pin(self, state: GepState) -> GepState:
+        return dataclasses.replace(state, population=pointing(self.spec, state.population,
+                                                              self.gain))
+
+    def init(self, rng: np.random.Generator) -> GepState:
+        return self.pin(self.engine.init(rng))
+
+    def ask(self, state: GepState) -> Population:
+        return self.engine.ask(state)
+
+    def tell(self, rng: np.random.Generator, state: GepState, fitness: np.ndarray,
+             **kwargs: Any) -> GepState:
+        return self.pin(self.engine.tell(rng, state, fitness, **kwargs))
+
+
+def pointing(spec: Any, pop: Population, gain: float) -> Population:
+    """`pop` with every bearing gene (the first) = `gain * target[1]` (as bearing_probe.py)."""
+    names, out = list(spec.symbol_names), pop.copy()
+    out.genes[:, 0, :3] = (names.index("mul"), names.index("target[1]"), spec.constant_symbol)
+    out.dc[:, 0, 0] = 0  # the gene's first constant symbol reads its constant 0
+    out.constants[:, 0, 0] = gain
+    return out
+
+
+def name(config: cfg.RunConfig, gain: float) -> str:
+    return f"pinned{gain:+g}-{sweep.key(config)}"
+
+
+def run_one(config: cfg.RunConfig, root: str, gain: float) -> dict[str, Any]:
+    """Evolve one run with the pinned bearing (from nothing) and return its summary."""
+    folder = Path(root) / "runs" / name(config, gain)
+    if folder.exists():
+        shutil.rmtree(folder)  # cut short before: the pin cannot resume through emot
+    run = runner.build(folder, config)
+    run.engine = PinnedEngine(run.engine, gain)
+    lock = runner.prepare_folder(folder, force=False)
+    try:
+        (folder / "config.toml").write_text(cfg.dumps(config))
+        (folder / "model.xml").write_text(run.character.xml)
+        (folder / "log.jsonl").write_text("")
+        rng = np.random.default_rng(config.seed)
+        state = run.engine.init(rng)
+        run.files = checkpoint.digests(folder)
+        result = runner._loop(run, state, rng, ())  # evolve()'s loop, with this engine
+    finally:
+        lock.release()
+    return {**sweep.summarize(config, result), "key": name(config, gain), "gain": gain}
+
+
+def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
+              ) -> list[dict | None]:
+    paths = [root / "results" / f"{name(c, a.gain)}.json" for c in configs]
+    todo = [c for c, p in zip(configs, paths, strict=True) if not p.exists()]
+    if todo and not a.report:
+        threads = max(1, 2 // max(1, a.workers))
+        with ProcessPoolExecutor(a.workers) as pool:
+            jobs = {pool.submit(run_one, cfg.replace(c, threads=threads), str(root), a.gain): c
+                    for c in todo}
+            for job, c in jobs.items():
+                path = root / "results" / f"{name(c, a.gain)}.json"
+                path.write_text(json.dumps(job.result(), indent=1) + "\n")
+    return [json.loads(p.read_text()) if p.exists() else None for p in paths]
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    driver.add_row_flags(p)
+    driver.add_sweep_flags(p)
+    p.add_argument("--gain", type=float, default=2.0, help="the bearing's gene: GAIN * "
+                   "target[1]")
+    a = p.parse_args()
+    root = a.root.resolve()
+    print("| training targets | seed | trained-on success | held-out, animator-grade (of 20) "
+          "| held-out, within 5 % | held-out, old notion | median held-out distance | "
+          "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
+    for size in (int(s) for s in a.sizes.split(",")):
+        configs = driver.row_configs(a, size)
+        label = f"{driver.row_label(a, size)}, bearing {a.gain:g} target[1]"
+        for c, s in zip(configs, summaries(a, root, configs), strict=True):
+            if not s:
+                continue
+            h = driver.cached_verdict(root / "heldout" / f"{s['key']}.json",
+                                      root / "runs" / s["key"],
+                                      lambda run, best: driver.verdict(run, best))
+            if h is None:
+                continue
+            print(f"| {label} | {c.seed} | {s['final']['success']} | {h['successes']} | "
+                  f"{h['within_5']} | {h['paper_successes']} | "
+                  f"{100 * h['distance_median']:.0f} % | {h['still_median']:.2g} rad/s | "
+                  f"{s['cpu_s'] / 60:.1f} min |", flush=True)
+
+
+if __name__ == "__main__":
+    main()
