@@ -16,7 +16,7 @@ packaged fitness, measures and success); only the bearing's gene is held. Judged
 held-out targets as every row is (generalize.verdict).
 
     .venv/bin/python experiments/generalize/pinned_bearing.py --sizes 4 --seeds 101-104
-        [--gain 2] [--workers 2] [--report]
+        [--gain 2] [--law turn] [--population 200] [--workers 2] [--report]
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
 verdicts in heldout/pinned+GAIN-KEY.json. A run cut short starts again from nothing (the
@@ -48,6 +48,7 @@ class PinnedEngine:
 
     engine: Engine
     gain: float
+    law: str = "proportional"
 
     @property
     def spec(self) -> Any:
@@ -55,7 +56,7 @@ class PinnedEngine:
 
     def pin(self, state: GepState) -> GepState:
         return dataclasses.replace(state, population=pointing(self.spec, state.population,
-                                                              self.gain))
+                                                              self.gain, self.law))
 
     def init(self, rng: np.random.Generator) -> GepState:
         return self.pin(self.engine.init(rng))
@@ -68,26 +69,40 @@ class PinnedEngine:
         return self.pin(self.engine.tell(rng, state, fitness, **kwargs))
 
 
-def pointing(spec: Any, pop: Population, gain: float) -> Population:
-    """`pop` with every bearing gene (the first) = `gain * target[1]` (as bearing_probe.py)."""
+LAWS = {  # the bearing's gene, as Karva symbols and the constants its `?`s read in turn
+    "proportional": (("mul", "target[1]", "?"), ("gain",)),
+    # a target behind (target[0] < 0) turns the bearing at TURN rad/s, then as proportional
+    "turn": (("ifneg", "target[0]", "?", "mul", "target[1]", "?"), ("turn", "gain")),
+}
+TURN = 6.0
+
+
+def pointing(spec: Any, pop: Population, gain: float, law: str = "proportional"
+             ) -> Population:
+    """`pop` with every bearing gene (the first) written by `law` (proportional: `gain *
+    target[1]`, as bearing_probe.py)."""
+    symbols, constants = LAWS[law]
     names, out = list(spec.symbol_names), pop.copy()
-    out.genes[:, 0, :3] = (names.index("mul"), names.index("target[1]"), spec.constant_symbol)
-    out.dc[:, 0, 0] = 0  # the gene's first constant symbol reads its constant 0
-    out.constants[:, 0, 0] = gain
+    out.genes[:, 0, :len(symbols)] = [spec.constant_symbol if s == "?" else names.index(s)
+                                      for s in symbols]
+    for i, c in enumerate(constants):  # the gene's i-th constant symbol reads constant i
+        out.dc[:, 0, i] = i
+        out.constants[:, 0, i] = gain if c == "gain" else TURN
     return out
 
 
-def name(config: cfg.RunConfig, gain: float) -> str:
-    return f"pinned{gain:+g}-{sweep.key(config)}"
+def name(config: cfg.RunConfig, gain: float, law: str = "proportional") -> str:
+    return f"pinned{'' if law == 'proportional' else '-' + law}{gain:+g}-{sweep.key(config)}"
 
 
-def run_one(config: cfg.RunConfig, root: str, gain: float) -> dict[str, Any]:
+def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportional"
+            ) -> dict[str, Any]:
     """Evolve one run with the pinned bearing (from nothing) and return its summary."""
-    folder = Path(root) / "runs" / name(config, gain)
+    folder = Path(root) / "runs" / name(config, gain, law)
     if folder.exists():
         shutil.rmtree(folder)  # cut short before: the pin cannot resume through emot
     run = runner.build(folder, config)
-    run.engine = PinnedEngine(run.engine, gain)
+    run.engine = PinnedEngine(run.engine, gain, law)
     lock = runner.prepare_folder(folder, force=False)
     try:
         (folder / "config.toml").write_text(cfg.dumps(config))
@@ -99,20 +114,21 @@ def run_one(config: cfg.RunConfig, root: str, gain: float) -> dict[str, Any]:
         result = runner._loop(run, state, rng, ())  # evolve()'s loop, with this engine
     finally:
         lock.release()
-    return {**sweep.summarize(config, result), "key": name(config, gain), "gain": gain}
+    return {**sweep.summarize(config, result), "key": name(config, gain, law), "gain": gain,
+            "law": law}
 
 
 def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
               ) -> list[dict | None]:
-    paths = [root / "results" / f"{name(c, a.gain)}.json" for c in configs]
+    paths = [root / "results" / f"{name(c, a.gain, a.law)}.json" for c in configs]
     todo = [c for c, p in zip(configs, paths, strict=True) if not p.exists()]
     if todo and not a.report:
         threads = max(1, 2 // max(1, a.workers))
         with ProcessPoolExecutor(a.workers) as pool:
-            jobs = {pool.submit(run_one, cfg.replace(c, threads=threads), str(root), a.gain): c
-                    for c in todo}
+            jobs = {pool.submit(run_one, cfg.replace(c, threads=threads), str(root), a.gain,
+                                a.law): c for c in todo}
             for job, c in jobs.items():
-                path = root / "results" / f"{name(c, a.gain)}.json"
+                path = root / "results" / f"{name(c, a.gain, a.law)}.json"
                 path.write_text(json.dumps(job.result(), indent=1) + "\n")
     return [json.loads(p.read_text()) if p.exists() else None for p in paths]
 
@@ -123,6 +139,9 @@ def main() -> None:
     driver.add_sweep_flags(p)
     p.add_argument("--gain", type=float, default=2.0, help="the bearing's gene: GAIN * "
                    "target[1]")
+    p.add_argument("--law", choices=sorted(LAWS), default="proportional",
+                   help=f"turn: at {TURN:g} rad/s while the target is behind, then GAIN * "
+                   "target[1]")
     a = p.parse_args()
     root = a.root.resolve()
     print("| training targets | seed | trained-on success | held-out, animator-grade (of 20) "
@@ -130,7 +149,8 @@ def main() -> None:
           "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
     for size in (int(s) for s in a.sizes.split(",")):
         configs = driver.row_configs(a, size)
-        label = f"{driver.row_label(a, size)}, bearing {a.gain:g} target[1]"
+        label = f"{driver.row_label(a, size)}, bearing {a.gain:g} target[1]" + (
+            f" ({a.law})" if a.law != "proportional" else "")
         for c, s in zip(configs, summaries(a, root, configs), strict=True):
             if not s:
                 continue
