@@ -19,6 +19,7 @@ emot's own held-out evaluation (generalize.evaluate, the batch simulation) measu
 measure on every target, or it stops.
 
     .venv/bin/python experiments/generalize/gate_probe.py --sizes 8 --seeds 1 [--radii 0.05,0.1]
+        [--runs FOLDER,...  (run folders under runs/ instead of the row's)]
 
 Reads the runs of generalize.py (runs/KEY/, not committed: run the row first).
 """
@@ -110,11 +111,15 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     driver.add_row_flags(p)
     p.add_argument("--radii", default="0.05,0.1,0.15", help="gate radii, metres")
+    p.add_argument("--runs", default="", help="run folders under runs/, comma-separated, "
+                   "instead of the row's (e.g. pinned_bearing.py's)")
     a = p.parse_args()
     print("| run | gate radius | animator-grade (of 20) | within 5 % | median distance | "
           "median fastest joint, last s | median tilt | checks failed (targets) |\n"
           "|---|---|---|---|---|---|---|---|")
-    for folder in driver.finished_runs(a):
+    folders = ([a.root.resolve() / "runs" / f for f in a.runs.split(",")] if a.runs
+               else driver.finished_runs(a))
+    for folder in folders:
         probe(folder, [float(r) for r in a.radii.split(",")])
 
 
