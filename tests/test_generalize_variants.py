@@ -9,12 +9,16 @@ import mujoco
 import numpy as np
 
 from emot.export import controller
+from emot.gep import formula
+from emot.run import config as cfg
+from emot.run import runner
 
 HERE = Path(__file__).resolve().parents[1] / "experiments" / "generalize"
 sys.path.insert(0, str(HERE))  # the experiment's scripts import each other by name
 
 import gate_probe  # noqa: E402
 import generalize as driver  # noqa: E402
+import pinned_bearing  # noqa: E402
 
 PACKAGED = Path(__file__).resolve().parents[1] / "src" / "emot" / "characters" / "jumper.xml"
 
@@ -45,6 +49,54 @@ def test_the_distance_sense_adds_no_force_and_is_the_distance() -> None:
         gap = data.site_xpos[variant.site("base_bottom").id] - np.array(target)
         assert np.isclose(data.sensor("distance").data[0], np.linalg.norm(gap), atol=1e-12)
         assert data.sensor("distance").data[0] > 0.5  # the lamp did not end on the target
+
+
+def test_the_invariant_sense_adds_no_force_and_is_the_velocity_seen_from_the_bearing(
+        ) -> None:
+    """jumper_invariant.xml moves as the packaged Jumper, bit for bit, and its `base_vel_b`
+    is the base's world velocity turned into the bearing's frame, however the base moves,
+    tilts and the bearing turns (not framelinvel's velocity relative to the bearing: 0)."""
+    packaged = mujoco.MjModel.from_xml_path(str(PACKAGED))
+    variant = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_invariant.xml"))
+    controls = np.random.default_rng(3).uniform(-12, 12, (400, packaged.nu))
+    a, _ = _steps(packaged, (-1.0, 1.2, 0.005), controls)
+    b, data = _steps(variant, (-1.0, 1.2, 0.005), controls)
+    assert np.array_equal(a, b)
+    rng = np.random.default_rng(4)
+    for _ in range(5):
+        data.qpos[7] = rng.uniform(-3, 3)  # the bearing's angle
+        data.qvel[:] = rng.uniform(-1, 1, variant.nv)
+        mujoco.mj_forward(variant, data)
+        turn = data.xmat[variant.body("bearing").id].reshape(3, 3)
+        seen = turn.T @ data.sensor("base_vel").data
+        assert np.linalg.norm(seen) > 0.1
+        assert np.allclose(data.sensor("base_vel_b").data, seen, atol=1e-12)
+
+
+def test_the_pinned_bearing_is_every_individuals_first_gene(tmp_path: Path) -> None:
+    """pinned_bearing.PinnedEngine: after init and after every tell, gene 0 of every
+    individual is the pointing law and the other genes are the engine's own."""
+    run = runner.build(tmp_path / "run", cfg.replace(cfg.RunConfig(), targets=4,
+                                                     gep_population_size=12))
+    spec = run.engine.spec
+    texts = {"proportional": "target[1] * 2.0", "turn": "ifneg(target[0], 6.0, target[1] * "
+             "2.0)"}
+    for law, text in texts.items():
+        pinned = pinned_bearing.PinnedEngine(run.engine, 2.0, law)
+        rng, again = np.random.default_rng(5), np.random.default_rng(5)
+        state = pinned.init(rng)
+        plain = run.engine.init(again)
+        assert np.array_equal(state.population.genes[:, 1:], plain.population.genes[:, 1:])
+        for k in range(3):
+            fitness = np.random.default_rng(100 + k).random(12)
+            expected = run.engine.tell(again, state, fitness)
+            state = pinned.tell(rng, state, fitness)
+            pop = state.population
+            assert np.array_equal(pop.genes[:, 1:], expected.population.genes[:, 1:])
+            assert np.array_equal(pop.constants[:, 1:], expected.population.constants[:, 1:])
+            for i in range(pop.size):
+                assert formula.gene_text(spec, pop.genes[i, 0], pop.dc[i, 0],
+                                         pop.constants[i, 0]) == text
 
 
 def test_the_gate_zeroes_every_command_within_its_radius() -> None:

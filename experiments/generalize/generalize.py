@@ -46,6 +46,9 @@ from emot.run.sweep import cached, key, run_sweep
 from emot.tasks import jumper
 
 HERE = Path(__file__).resolve().parent
+HEADER = ("| training targets | seed | trained-on success | held-out, animator-grade (of 20) | "
+          "held-out, within 5 % | held-out, old notion | median held-out distance | median "
+          "fastest joint, last s | CPU |\n" + "|---" * 9 + "|")  # a row's table (RESULTS.md)
 
 
 def seeds(text: str) -> list[int]:
@@ -195,9 +198,7 @@ def main() -> None:
     add_sweep_flags(p)
     a = p.parse_args()
     root = a.root.resolve()
-    print("| training targets | seed | trained-on success | held-out, animator-grade (of 20) "
-          "| held-out, within 5 % | held-out, old notion | median held-out distance | "
-          "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
+    print(HEADER)
     for size in (int(s) for s in a.sizes.split(",")):
         configs = row_configs(a, size)
         counts, old = [], []

@@ -144,9 +144,7 @@ def main() -> None:
                    "target[1]")
     a = p.parse_args()
     root = a.root.resolve()
-    print("| training targets | seed | trained-on success | held-out, animator-grade (of 20) "
-          "| held-out, within 5 % | held-out, old notion | median held-out distance | "
-          "median fastest joint, last s | CPU |\n" + "|---" * 9 + "|")
+    print(driver.HEADER)
     for size in (int(s) for s in a.sizes.split(",")):
         configs = driver.row_configs(a, size)
         label = f"{driver.row_label(a, size)}, bearing {a.gain:g} target[1]" + (

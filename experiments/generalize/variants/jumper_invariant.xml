@@ -1,6 +1,7 @@
 <!-- Jumper whose senses do not depend on where it stands or which way it faces (experiment
      for #15, not packaged): the packaged model (src/emot/characters/jumper.xml) plus one
-     sensor, `base_vel_b`, the base's velocity seen from the bearing (forward, sideways, up),
+     site and one sensor, `base_vel_b`, the base's velocity seen from the bearing (forward, sideways, up;
+     a velocimeter at an invisible site of the bearing on its axis, at the base's centre),
      which jumper_invariant.py senses in place of the world-frame `base_pos` and `base_vel`.
      The physics is the packaged model's. -->
 <!-- Jumper (EMOT §4.1, Fig. 5): a base, a bearing that turns in the plane of the base, a leg in
@@ -62,6 +63,7 @@
       <geom name="base" type="box" size="0.2 0.2 0.03" mass="5" material="body"/>
       <body name="bearing" pos="0 0 0.045">
         <joint name="k0" axis="0 0 1" armature="0.05" frictionloss="1"/>
+        <site name="base_centre" pos="0 0 -0.045" size="0.01" rgba="0 0 0 0"/>
         <geom name="bearing" type="cylinder" size="0.07 0.015" mass="0.2" material="joint"/>
         <body name="leg_lower" pos="0 0 0.015" euler="0 0.7 0">
           <joint name="k1" axis="0 1 0" range="-0.7 0.7" armature="0.2" frictionloss="1"/>
@@ -104,8 +106,10 @@
     <jointvel name="v3" joint="k3"/>
     <framepos name="base_pos" objtype="body" objname="base"/>
     <framelinvel name="base_vel" objtype="body" objname="base"/>
-    <!-- the base's velocity seen from the bearing: the same for every direction of travel -->
-    <framelinvel name="base_vel_b" objtype="body" objname="base" reftype="body" refname="bearing"/>
+    <!-- the base's velocity seen from the bearing: the same for every direction of travel (a
+         velocimeter at a site of the bearing on its axis, at the base's centre; framelinvel
+         with reftype="body" would give the base's velocity relative to the bearing, 0) -->
+    <velocimeter name="base_vel_b" site="base_centre"/>
     <!-- which way is up for the base: (0, 0, 1) standing, tilted when it tips over -->
     <framezaxis name="base_up" objtype="body" objname="base"/>
     <!-- where the target is, seen from the bearing (which sets the direction of a jump) -->
