@@ -38,8 +38,9 @@ import numpy as np
 
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.genome import Population
-from emot.run import checkpoint, runner, sweep
+from emot.run import checkpoint, runner, sweep, trust
 from emot.run import config as cfg
+from emot.tasks.loader import PACKAGED
 
 
 @dataclasses.dataclass(frozen=True)
@@ -103,6 +104,8 @@ def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportio
         shutil.rmtree(folder)  # cut short before: the pin cannot resume through emot
     run = runner.build(folder, config)
     run.engine = PinnedEngine(run.engine, gain, law)
+    if config.task not in PACKAGED:
+        trust.remember(Path(config.task))  # as evolve() does: the user chose to run this file
     lock = runner.prepare_folder(folder, force=False)
     try:
         (folder / "config.toml").write_text(cfg.dumps(config))
