@@ -20,21 +20,12 @@ import argparse
 
 import generalize as driver  # this folder's driver: its runs and their flags
 import numpy as np
+from pinned_bearing import pointing  # the same rule, written over one gene
 
 from emot.gep.genome import Population
 from emot.run import generalize, runner, targets
 
 GAINS = (-5.0, -2.0, -1.0, 1.0, 2.0, 5.0)
-
-
-def pointing(run: runner.Run, best: Population, gain: float) -> Population:
-    """`best` with the bearing's gene (the first) replaced by `gain * target[1]`."""
-    spec, names = run.engine.spec, list(run.engine.spec.symbol_names)
-    out = best.copy()
-    out.genes[0, 0, :3] = (names.index("mul"), names.index("target[1]"), spec.constant_symbol)
-    out.dc[0, 0, 0] = 0  # the first constant symbol reads the gene's constant 0
-    out.constants[0, 0, 0] = gain
-    return out
 
 
 def row(run: runner.Run, pop: Population, points: np.ndarray, label: str) -> str:
@@ -59,8 +50,8 @@ def main() -> None:
         seed = run.config.seed
         print(row(run, best, points, f"{seed}, evolved"), flush=True)
         for gain in GAINS:
-            print(row(run, pointing(run, best, gain), points, f"{seed}, {gain:+g} target[1]"),
-                  flush=True)
+            pointed = pointing(run.engine.spec, best, gain)
+            print(row(run, pointed, points, f"{seed}, {gain:+g} target[1]"), flush=True)
 
 
 if __name__ == "__main__":
