@@ -79,8 +79,8 @@ def test_the_pinned_bearing_is_every_individuals_first_gene(tmp_path: Path) -> N
     run = runner.build(tmp_path / "run", cfg.replace(cfg.RunConfig(), targets=4,
                                                      gep_population_size=12))
     spec = run.engine.spec
-    texts = {"proportional": "target[1] * 2.0", "turn": "ifneg(target[0], 6.0, target[1] * "
-             "2.0)"}
+    texts = {"proportional": "target[1] * 2.0", "turn": "ifneg(target[0] + 0.25, 6.0, "
+             "target[1] * 2.0)"}
     for law, text in texts.items():
         pinned = pinned_bearing.PinnedEngine(run.engine, 2.0, law)
         rng, again = np.random.default_rng(5), np.random.default_rng(5)
@@ -117,3 +117,33 @@ def test_seed_lists() -> None:
     assert driver.seeds("1-10") == list(range(1, 11))
     assert driver.seeds("3,10") == [3, 10]
     assert driver.seeds("1-3,7") == [1, 2, 3, 7]
+
+
+def test_the_pointing_law_points_within_its_friction_band() -> None:
+    """pointing_probe.py: the bearing at gain 2 stops with the target centimetres to the side
+    (a command under 1/3 rad/s does not beat the gears' friction), at gain 10 within 1 cm,
+    and the probe's law is pinned_bearing's (behind: TURN, else gain * target[1])."""
+    import pointing_probe
+
+    point = np.array([1.0, 0.5, 0.005])
+    side2, _, _ = pointing_probe.miss("turn", 2.0, point)
+    side10, angle10, speed10 = pointing_probe.miss("turn", 10.0, point)
+    assert 0.03 < abs(side2) < 1 / 6
+    assert abs(side10) < 0.01 and abs(angle10) < 0.5 and speed10 < 0.05
+    assert pointing_probe.command("turn", 10.0, np.array([-1.0, 0.2, 0])) == pinned_bearing.TURN
+    assert pointing_probe.command("turn", 10.0, np.array([-0.1, 0.2, 0])) == 2.0  # overshoot
+    assert pointing_probe.command("turn", 10.0, np.array([1.0, 0.2, 0])) == 2.0
+
+
+def test_the_transfer_rewrites_whole_terminal_names_only() -> None:
+    """transfer_probe.py: world-frame terminals become their bearing-frame meaning, and no
+    other name (k0 inside k01, a terminal inside a longer one) is touched."""
+    import transfer_probe
+
+    table = {**transfer_probe.translation(1.6), **transfer_probe.SAGITTAL}
+    text = "div(base_pos[0], k0) + base_vel[1] * target[1] - k01 + base_pos[2] * target[0]"
+    assert transfer_probe.translate(text, table) == (
+        "div((1.6 - target[0]), 0.0) + 0.0 * 0.0 - k01 + base_pos[2] * target[0]")
+    assert transfer_probe.translate("base_vel[0] - base_pos[1]",
+                                    transfer_probe.translation(1.6)) == (
+        "base_vel_b[0] - (-target[1])")

@@ -72,10 +72,13 @@ class PinnedEngine:
 
 LAWS = {  # the bearing's gene, as Karva symbols and the constants its `?`s read in turn
     "proportional": (("mul", "target[1]", "?"), ("gain",)),
-    # a target behind (target[0] < 0) turns the bearing at TURN rad/s, then as proportional
-    "turn": (("ifneg", "target[0]", "?", "mul", "target[1]", "?"), ("turn", "gain")),
+    # a target more than BEHIND metres behind turns the bearing at TURN rad/s, then as
+    # proportional; a target passed by less (a hop's overshoot on arrival) does not spin it
+    "turn": (("ifneg", "add", "?", "mul", "target[0]", "?", "target[1]", "?"),
+             ("turn", "behind", "gain")),
 }
 TURN = 6.0
+BEHIND = 0.25
 
 
 def pointing(spec: Any, pop: Population, gain: float, law: str = "proportional"
@@ -88,7 +91,7 @@ def pointing(spec: Any, pop: Population, gain: float, law: str = "proportional"
                                       for s in symbols]
     for i, c in enumerate(constants):  # the gene's i-th constant symbol reads constant i
         out.dc[:, 0, i] = i
-        out.constants[:, 0, i] = gain if c == "gain" else TURN
+        out.constants[:, 0, i] = {"gain": gain, "turn": TURN, "behind": BEHIND}[c]
     return out
 
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
-from pinned_bearing import TURN
+from pinned_bearing import BEHIND, TURN
 
 from emot.run import targets
 
@@ -29,8 +29,8 @@ SECONDS = 8.0
 
 def command(law: str, gain: float, target: np.ndarray) -> float:
     """pinned_bearing's laws (LAWS) as numbers: proportional, or `turn` (TURN rad/s while
-    the target is behind, then proportional)."""
-    if law == "turn" and target[0] < 0:
+    the target is more than BEHIND metres behind, then proportional)."""
+    if law == "turn" and target[0] + BEHIND < 0:
         return TURN
     return gain * float(target[1])
 
