@@ -147,3 +147,31 @@ def test_the_transfer_rewrites_whole_terminal_names_only() -> None:
     assert transfer_probe.translate("base_vel[0] - base_pos[1]",
                                     transfer_probe.translation(1.6)) == (
         "base_vel_b[0] - (-target[1])")
+
+
+def test_the_round_base_changes_only_the_base() -> None:
+    """jumper_round.xml is jumper_invariant.xml with the base a disc of the square's radius,
+    thickness and mass: the same bodies, joints, motors and sensors."""
+    square = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_invariant.xml"))
+    disc = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_round.xml"))
+    for field in ("nbody", "njnt", "nu", "nsensor", "ngeom", "nsensordata"):
+        assert getattr(square, field) == getattr(disc, field)
+    assert np.array_equal(square.body_mass, disc.body_mass)
+    base = disc.geom("base")
+    assert base.type[0] == mujoco.mjtGeom.mjGEOM_CYLINDER
+    assert np.allclose(base.size[:2], [0.2, 0.03])
+    assert square.geom("base").type[0] == mujoco.mjtGeom.mjGEOM_BOX
+    others = [g for g in range(disc.ngeom) if g != base.id]
+    assert np.array_equal(square.geom_size[others], disc.geom_size[others])
+
+
+def test_the_hand_hop_reaches_a_target_on_the_round_base_and_falls_on_the_square() -> None:
+    """hand_hop.py's claim on one held-out target (1.35, -0.24): on the disc the hand-written
+    hop ends within 5 %, upright and still (animator-grade); on the square base it falls."""
+    import hand_hop
+
+    point = np.array([1.35, -0.24, 0.005])
+    passed, disc = hand_hop.judge(hand_hop.built("round"), hand_hop.Hop(), point)
+    assert passed and disc["distance"] <= 0.05 and disc["tilt"] < 1.0
+    _, square = hand_hop.judge(hand_hop.built("square"), hand_hop.Hop(), point)
+    assert square["tilt"] > 90 and square["distance"] > 0.5
