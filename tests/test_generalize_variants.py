@@ -175,3 +175,23 @@ def test_the_hand_hop_reaches_a_target_on_the_round_base_and_falls_on_the_square
     assert passed and disc["distance"] <= 0.05 and disc["tilt"] < 1.0
     _, square = hand_hop.judge(hand_hop.built("square"), hand_hop.Hop(), point)
     assert square["tilt"] > 90 and square["distance"] > 0.5
+
+
+def test_a_pinned_run_with_a_gain_outside_the_constant_range_loads(tmp_path: Path) -> None:
+    """pinned_bearing.load reads back a pinned run whose bearing gain (10) lies outside Table
+    2's constant range, which generalize.load refuses, and its best's bearing is the law."""
+    import pytest
+
+    from emot.errors import EmotError
+    from emot.run import generalize
+
+    config = cfg.replace(cfg.RunConfig(), targets=2, gep_population_size=6, generations=1,
+                         duration=0.2, seed=3)
+    summary = pinned_bearing.run_one(config, str(tmp_path), 10.0, "turn")
+    folder = tmp_path / "runs" / summary["key"]
+    with pytest.raises(EmotError, match="outside the range"):
+        generalize.load(folder)
+    run, best = pinned_bearing.load(folder)
+    text = formula.gene_text(run.engine.spec, best.genes[0, 0], best.dc[0, 0],
+                             best.constants[0, 0])
+    assert text == "ifneg(target[0] + 0.25, 6.0, target[1] * 10.0)"

@@ -34,6 +34,7 @@ from typing import Any
 import generalize as driver  # this folder's driver: its runs and their flags
 import mujoco
 import numpy as np
+import pinned_bearing
 from failures import failed_checks
 
 from emot.export import controller
@@ -77,7 +78,9 @@ def judge(run: runner.Run, folder: Path, content: dict[str, Any], point: np.ndar
 
 def probe(folder: Path, radii: list[float]) -> list[str]:
     content = controller.read(folder / "best.json")
-    run, best = generalize.load(folder)
+    # pinned_bearing.py's runs hold a gain outside Table 2's constant range: its loader
+    run, best = (pinned_bearing.load if folder.name.startswith("pinned") else
+                 generalize.load)(folder)
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
     rows = []

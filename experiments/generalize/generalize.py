@@ -123,14 +123,17 @@ def finished_runs(a: argparse.Namespace) -> Iterator[Path]:
 
 
 def cached_verdict(path: Path, folder: Path,
-                   judge: Callable[[runner.Run, Population], dict]) -> dict | None:
-    """The verdict cached at `path`, else `judge` of the run in `folder` (its best), cached
-    there; None when neither is here (the run folders are not committed)."""
+                   judge: Callable[[runner.Run, Population], dict],
+                   load: Callable[[Path], tuple[runner.Run, Population]] = generalize.load
+                   ) -> dict | None:
+    """The verdict cached at `path`, else `judge` of the run in `folder` (its best, as
+    `load` reads it), cached there; None when neither is here (the run folders are not
+    committed)."""
     if path.exists():
         return json.loads(path.read_text())
     if not (folder / "best.json").exists():
         return None
-    out = judge(*generalize.load(folder))
+    out = judge(*load(folder))
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(out, indent=1) + "\n")
     return out

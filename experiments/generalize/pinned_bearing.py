@@ -36,9 +36,10 @@ from typing import Any
 import generalize as driver  # this folder's driver: its runs and their flags
 import numpy as np
 
+from emot.export import controller
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.genome import Population
-from emot.run import checkpoint, runner, sweep, trust
+from emot.run import checkpoint, generalize, runner, sweep, trust
 from emot.run import config as cfg
 from emot.tasks.loader import PACKAGED
 
@@ -95,6 +96,23 @@ def pointing(spec: Any, pop: Population, gain: float, law: str = "proportional"
     return out
 
 
+def load(folder: Path) -> tuple[runner.Run, Population]:
+    """A pinned run and its best, as generalize.load gives them, except that the bearing's
+    constants (a gain of 10 lies outside Table 2's -6..6, from which the engine draws the
+    other genes' constants) are accepted: the best is read against the run's genome with
+    the constant range widened to hold them, and simulated as it was evolved."""
+    config = cfg.load_run(folder)
+    if config.task not in PACKAGED:
+        runner._check_trusted(folder, Path(config.task), False)
+    run = runner.build(folder, config, (folder / "model.xml").read_text())
+    content = controller.read(folder / "best.json")
+    pinned = [abs(c) for c in content["genes"][0]["constants"]]
+    lo, hi = run.engine.spec.constant_range
+    wide = dataclasses.replace(run.engine.spec, constant_range=(min(lo, -max(pinned)),
+                                                                max(hi, max(pinned))))
+    return run, generalize.best_individual(wide, content)
+
+
 def name(config: cfg.RunConfig, gain: float, law: str = "proportional") -> str:
     return f"pinned{'' if law == 'proportional' else '-' + law}{gain:+g}-{sweep.key(config)}"
 
@@ -146,8 +164,8 @@ def main() -> None:
     p.add_argument("--gain", type=float, default=2.0, help="the bearing's gene: GAIN * "
                    "target[1]")
     p.add_argument("--law", choices=sorted(LAWS), default="proportional",
-                   help=f"turn: at {TURN:g} rad/s while the target is behind, then GAIN * "
-                   "target[1]")
+                   help=f"turn: at {TURN:g} rad/s while the target is more than {BEHIND:g} m "
+                   "behind, then GAIN * target[1]")
     a = p.parse_args()
     root = a.root.resolve()
     print(driver.HEADER)
@@ -160,7 +178,7 @@ def main() -> None:
                 continue
             h = driver.cached_verdict(root / "heldout" / f"{s['key']}.json",
                                       root / "runs" / s["key"],
-                                      lambda run, best: driver.verdict(run, best))
+                                      lambda run, best: driver.verdict(run, best), load)
             if h is None:
                 continue
             print(f"| {label} | {c.seed} | {s['final']['success']} | {h['successes']} | "
