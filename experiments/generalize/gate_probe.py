@@ -36,14 +36,10 @@ import mujoco
 import numpy as np
 import pinned_bearing
 from failures import failed_checks
+from one_target import judged
 
 from emot.export import controller
 from emot.run import generalize, runner, targets
-from emot.sim.plain_loop import plain_loop
-from emot.sim.rollout import Trace
-from emot.tasks.base import TaskTrace
-
-FIELDS = ("qpos", "qvel", "sensordata")
 
 
 def gated(content: dict[str, Any], radius: float) -> dict[str, Any]:
@@ -61,19 +57,10 @@ def judge(run: runner.Run, folder: Path, content: dict[str, Any], point: np.ndar
     """The task's measures and success of `content`'s controller on one target (the run's
     model.xml, plain MuJoCo)."""
     model = mujoco.MjModel.from_xml_path(str(folder / "model.xml"))
-    scenario = targets.scenarios(point[None], run.config.target_site)[0]
-    for name, pos in scenario.site_pos.items():
-        model.site_pos[model.site(name).id] = pos
-    ctl = controller.PortableController(content, model)
-    steps = round(content["duration"] / content["timestep"])
-    frames = plain_loop(model, ctl.control, steps, FIELDS, int(content["frame_every"]),
-                        int(content["control_interval"]))
-    trace = Trace(frames["time"], {f: frames[f][None] for f in FIELDS},
-                  np.zeros(1, np.int8), np.full(1, -1))
-    measures = run.task.measure(TaskTrace(run.character, trace, (scenario,), 1))
-    one = {k: np.asarray(v, np.float64).reshape(1) for k, v in measures.items()}
-    return {"success": bool(np.all(run.task.success(one))),
-            "measures": {k: float(v[0]) for k, v in one.items()}}
+    ok, measures = judged(run, model, lambda m: controller.PortableController(content, m).control,
+                          point, round(content["duration"] / content["timestep"]),
+                          int(content["frame_every"]), int(content["control_interval"]))
+    return {"success": ok, "measures": measures}
 
 
 def probe(folder: Path, radii: list[float]) -> list[str]:

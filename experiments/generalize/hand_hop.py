@@ -33,17 +33,15 @@ from pathlib import Path
 import mujoco
 import numpy as np
 from failures import failed_checks, line
+from one_target import judged
+from pointing_probe import command
 
 from emot.run import config as cfg
 from emot.run import runner, targets
-from emot.sim.plain_loop import plain_loop
-from emot.sim.rollout import Trace
-from emot.tasks.base import TaskTrace
 
 HERE = Path(__file__).resolve().parent
 TASKS = {"square": HERE / "variants" / "jumper_invariant.py",
          "round": HERE / "variants" / "jumper_round.py"}
-FIELDS = ("qpos", "qvel", "sensordata")
 RESTING_HEIGHT = -0.07  # the target's height seen from the bearing of a lamp lying flat
 
 
@@ -69,7 +67,7 @@ class Hop:
         def control(data: mujoco.MjData) -> None:
             target = data.sensordata[sensor:sensor + 3]
             flat = abs(target[2] - RESTING_HEIGHT) < self.flat
-            bearing = 6.0 if target[0] + 0.25 < 0 else self.gain * target[1]
+            bearing = command("turn", self.gain, target)
             data.ctrl[0] = np.clip(bearing, -6, 6) if flat else 0.0
             cycle = int(data.time // self.cycle)
             if cycle != decided["cycle"]:
@@ -89,17 +87,8 @@ class Hop:
 def judge(run: runner.Run, hop: Hop, point: np.ndarray) -> tuple[bool, dict[str, float]]:
     """The packaged success and measures of `hop` on one target (plain MuJoCo)."""
     model = mujoco.MjModel.from_xml_string(run.character.xml)
-    scenario = targets.scenarios(point[None], run.config.target_site)[0]
-    for name, pos in scenario.site_pos.items():
-        model.site_pos[model.site(name).id] = pos
-    steps = round(run.duration / model.opt.timestep)
-    frames = plain_loop(model, hop.control(model), steps, FIELDS, run.sim.frame_every,
-                        run.sim.control_interval)
-    trace = Trace(frames["time"], {f: frames[f][None] for f in FIELDS},
-                  np.zeros(1, np.int8), np.full(1, -1))
-    measures = run.task.measure(TaskTrace(run.character, trace, (scenario,), 1))
-    one = {k: np.asarray(v, np.float64).reshape(1) for k, v in measures.items()}
-    return bool(np.all(run.task.success(one))), {k: float(v[0]) for k, v in one.items()}
+    return judged(run, model, hop.control, point, round(run.duration / model.opt.timestep),
+                  run.sim.frame_every, run.sim.control_interval)
 
 
 def built(base: str) -> runner.Run:

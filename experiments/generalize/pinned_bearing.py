@@ -36,7 +36,6 @@ from typing import Any
 import generalize as driver  # this folder's driver: its runs and their flags
 import numpy as np
 
-from emot.export import controller
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.genome import Population
 from emot.run import checkpoint, generalize, runner, sweep, trust
@@ -101,11 +100,7 @@ def load(folder: Path) -> tuple[runner.Run, Population]:
     constants (a gain of 10 lies outside Table 2's -6..6, from which the engine draws the
     other genes' constants) are accepted: the best is read against the run's genome with
     the constant range widened to hold them, and simulated as it was evolved."""
-    config = cfg.load_run(folder)
-    if config.task not in PACKAGED:
-        runner._check_trusted(folder, Path(config.task), False)
-    run = runner.build(folder, config, (folder / "model.xml").read_text())
-    content = controller.read(folder / "best.json")
+    run, content = generalize.finished(folder)
     pinned = [abs(c) for c in content["genes"][0]["constants"]]
     lo, hi = run.engine.spec.constant_range
     wide = dataclasses.replace(run.engine.spec, constant_range=(min(lo, -max(pinned)),

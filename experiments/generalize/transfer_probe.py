@@ -70,10 +70,8 @@ def terminals(character: Character) -> dict[str, Any]:
     """Every terminal the rewritten formulas may read on the invariant model: its senses
     plus the base's height (`base_pos[2]`, which does not depend on where the lamp stands
     or faces)."""
-    out = {c.name: ({"kind": "time"} if c.kind == "time" else
-                    {"kind": "sensor", "sensor": c.sensor, "index": c.index})
-           for c in character.channels}
-    return {**out, "base_pos[2]": {"kind": "sensor", "sensor": "base_pos", "index": 2}}
+    height = {"kind": "sensor", "sensor": "base_pos", "index": 2}
+    return {**controller.terminals(character), "base_pos[2]": height}
 
 
 def rewritten(content: dict[str, Any], character: Character, target_x: float, gain: float,

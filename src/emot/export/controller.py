@@ -44,6 +44,13 @@ def function_table(spec: GenomeSpec) -> dict[str, Any]:
             for p in spec.primitives}
 
 
+def terminals(character: Character) -> dict[str, Any]:
+    """The controller file's terminal table: each channel the character senses, by name."""
+    return {c.name: ({"kind": "time"} if c.kind == "time" else
+                     {"kind": "sensor", "sensor": c.sensor, "index": c.index})
+            for c in character.channels}
+
+
 def controller_dict(spec: GenomeSpec, character: Character, individual: Population,
                     timestep: float, control_interval: int, duration: float,
                     fitness: dict[str, Any], frame_every: int = 1, task: str = ""
@@ -62,14 +69,11 @@ def controller_dict(spec: GenomeSpec, character: Character, individual: Populati
             "constants": [float(v) for v in consts],
             "expression": formula.gene_text(spec, gene, dc, consts),
         })
-    terminals = {c.name: ({"kind": "time"} if c.kind == "time" else
-                          {"kind": "sensor", "sensor": c.sensor, "index": c.index})
-                 for c in character.channels}
     clip = {a: [float(v) for v in character.ctrlrange[i]]
             for i, a in enumerate(character.actuators)}
     return {"format": FORMAT, "task": task, "model": "model.xml", "timestep": timestep,
             "control_interval": control_interval, "duration": duration,
-            "frame_every": frame_every, "semantics": SEMANTICS, "terminals": terminals,
+            "frame_every": frame_every, "semantics": SEMANTICS, "terminals": terminals(character),
             "functions": function_table(spec), "output_clipping": clip, "genes": genes,
             "fitness": fitness}
 

@@ -43,8 +43,8 @@ def best_individual(spec: GenomeSpec, best: dict[str, Any]) -> Population:
     return pop
 
 
-def load(folder: Path, trust_task: bool = False) -> tuple[runner.Run, Population]:
-    """The run as built for resuming it (its own config and model.xml) and its best."""
+def finished(folder: Path, trust_task: bool = False) -> tuple[runner.Run, dict[str, Any]]:
+    """The run as built for resuming it (its own config and model.xml) and its best.json."""
     folder = Path(folder)
     if not (folder / "best.json").exists():
         raise EmotError(f"{folder}: no best.json; evaluate a finished run")
@@ -52,7 +52,13 @@ def load(folder: Path, trust_task: bool = False) -> tuple[runner.Run, Population
     if config.task not in PACKAGED:
         runner._check_trusted(folder, Path(config.task), trust_task)
     run = runner.build(folder, config, (folder / "model.xml").read_text())
-    return run, best_individual(run.engine.spec, controller.read(folder / "best.json"))
+    return run, controller.read(folder / "best.json")
+
+
+def load(folder: Path, trust_task: bool = False) -> tuple[runner.Run, Population]:
+    """The run as built for resuming it (its own config and model.xml) and its best."""
+    run, content = finished(folder, trust_task)
+    return run, best_individual(run.engine.spec, content)
 
 
 Starts = list[tuple[float, dict[str, float]]]  # per target: (yaw degrees, joint offsets)

@@ -1,0 +1,35 @@
+"""One control on one target, judged with the task's own measures and success (plain MuJoCo,
+outside the batch simulation): the shared tail of the probes that run a controller emot's
+engine cannot express (a gate, a clock) or one read back from its portable file."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import mujoco
+import numpy as np
+
+from emot.run import runner, targets
+from emot.sim.plain_loop import plain_loop
+from emot.sim.rollout import Trace
+from emot.tasks.base import TaskTrace
+
+FIELDS = ("qpos", "qvel", "sensordata")
+
+
+def judged(run: runner.Run, model: mujoco.MjModel,
+           control: Callable[[mujoco.MjModel], Callable[[mujoco.MjData], None]],
+           point: np.ndarray, steps: int, frame_every: int, control_interval: int
+           ) -> tuple[bool, dict[str, float]]:
+    """`run.task`'s success and measures of the control `control(model)` gives, `steps`
+    physics steps long, with `run.config.target_site` moved to `point` in `model` (changed in
+    place) before the control is built."""
+    scenario = targets.scenarios(point[None], run.config.target_site)[0]
+    for name, pos in scenario.site_pos.items():
+        model.site_pos[model.site(name).id] = pos
+    frames = plain_loop(model, control(model), steps, FIELDS, frame_every, control_interval)
+    trace = Trace(frames["time"], {f: frames[f][None] for f in FIELDS},
+                  np.zeros(1, np.int8), np.full(1, -1))
+    measures = run.task.measure(TaskTrace(run.character, trace, (scenario,), 1))
+    one = {k: np.asarray(v, np.float64).reshape(1) for k, v in measures.items()}
+    return bool(np.all(run.task.success(one))), {k: float(v[0]) for k, v in one.items()}
