@@ -261,3 +261,13 @@ def test_a_full_disk_is_one_line_leaves_no_half_file_and_resume_completes(tmp_pa
     code, _, err = emot(*args, "--out", clean)
     assert code == 0, err
     assert (folder / "best.json").read_text() == (clean / "best.json").read_text()
+
+
+@pytest.mark.parametrize(("args", "message"), [
+    (["regress", "data.csv", "--target", "y", "--mutation", "2"], "2 is not a rate in [0, 1]"),
+    (["evolve", "jumper", "--generatons", "5"], "unrecognized arguments: --generatons"),
+    (["export", "runs/x"], "--format"),
+])
+def test_bad_flags_are_one_line_too(tmp_path, args, message):
+    code, out, err = emot(*args)
+    assert message in one_line(code, err) and "--help" in err and out == ""

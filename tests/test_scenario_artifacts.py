@@ -91,6 +91,9 @@ def test_export_picks_a_scenario(run, tmp_path):
 
     proc = emot("export", run, "--format", "bvh", "--scenario", "1", "--out", tmp_path / "s1.bvh")
     assert proc.returncode == 0, proc.stderr
+    proc = emot("export", run, "--format", "bvh", "--scenario", "1")  # beside, not over, best.bvh
+    assert proc.returncode == 0 and proc.stdout.strip() == str(run / "best-s1.bvh"), proc.stderr
+    assert (run / "best-s1.bvh").read_bytes() == (tmp_path / "s1.bvh").read_bytes()
     proc = emot("export", run, "--format", "bvh", "--scenario", "2", "--out", tmp_path / "x.bvh")
     assert proc.returncode == 2 and "--scenario must be 0 to 1" in proc.stderr
     assert not (tmp_path / "x.bvh").exists()

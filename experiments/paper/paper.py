@@ -13,8 +13,10 @@ except the swept parameter; seeds 1..10.
 Fitness in the figures is the adjusted fitness 1 / (1 + standardized) of the best individual
 at the last generation, where the phase is 1 whatever P is (1 is ideal, 0 the worst: the
 paper's "normalized" scale). Success is the task's own definition (emot.tasks.jumper and
-emot.tasks.madzia): Jumper within 10 % of the initial distance and no head collision;
-Madzia over the box within 5 % of the start distance, the trunk never touching the floor.
+emot.tasks.madzia): today animator-grade (on the spot, upright, still; RESULTS.md's cached
+runs used the earlier notion: Jumper within 10 % of the initial distance and no head
+collision, Madzia over the box within 5 % of the start distance, the trunk never touching
+the floor).
 """
 
 from __future__ import annotations

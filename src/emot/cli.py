@@ -7,13 +7,22 @@ import errno
 import os
 import sys
 import warnings
+from typing import NoReturn
 
 from emot.commands import evaluate_commands, evolve_commands, export_commands, gep_commands
 from emot.errors import EmotError, EmotNote
 
 
+class _Parser(argparse.ArgumentParser):
+    """Bad flags as every other bad input: one line on stderr, exit 2 (argparse's own
+    error prints the whole usage block first)."""
+
+    def error(self, message: str) -> NoReturn:
+        self.exit(2, f"emot: error: {message} (see `{self.prog} --help`)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="emot", description="Evolve the motion of physically simulated characters "
         "with Gene Expression Programming.")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")

@@ -16,14 +16,16 @@ from emot.gep import formula, reference
 from emot.gep.algorithm import Engine, GepConfig
 from emot.gep.genome import GenomeSpec
 from emot.gep.notation import infer_genes, parse_written, spec_for_written
-from emot.gep.primitives import lookup
+from emot.gep.primitives import BY_CHAR, lookup
 from emot.gep.regression import RegressionProblem, run_regressions
 
 
 def add_parsers(sub: argparse._SubParsersAction) -> None:
     gep = sub.add_parser("gep", help="work with GEP chromosomes")
     gep_sub = gep.add_subparsers(dest="gep_command", required=True, metavar="COMMAND")
-    ex = gep_sub.add_parser("express", help="decode a written chromosome")
+    letters = ", ".join(f"{c} {p.name}" for c, p in BY_CHAR.items())
+    ex = gep_sub.add_parser("express", help="decode a written chromosome",
+                            epilog=f"functions: {letters}; terminals: lowercase letters")
     ex.add_argument("chromosome", help="one character per symbol, e.g. 'Q*+-abcd'")
     ex.add_argument("--head", type=int, help="head length (omit for one bare K-expression)")
     ex.add_argument("--genes", type=int, help="number of genes (default: from the length)")

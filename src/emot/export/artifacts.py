@@ -14,18 +14,22 @@ _NAMES = {"mp4": "best.mp4", "gif": "best.gif", "glb": "best.glb", "bvh": "best.
           "report": "report.html"}
 
 
-def default_path(run: Path, fmt: str) -> Path:
-    """Where `export` writes `fmt` unless given a path."""
+def default_path(run: Path, fmt: str, scenario: int = 0) -> Path:
+    """Where `export` writes `fmt` unless given a path: RUN/best.FORMAT, or for scenario K >
+    0, RUN/best-sK.FORMAT (as trajectory-sK.npz), so that best.FORMAT stays scenario 0's."""
     if fmt not in _NAMES:
         raise EmotError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
-    return Path(run) / _NAMES[fmt]
+    path = Path(run) / _NAMES[fmt]
+    return path.with_stem(f"{path.stem}-s{scenario}") if scenario else path
 
 
 def export(run: Path, fmt: str, path: Path | None = None, **options) -> Path:
     """Write one artifact of a finished run; returns its path."""
+    if path is None and fmt in ("mp4", "gif", "bvh"):
+        path = default_path(run, fmt, options.get("scenario", 0))
     writers: dict[str, Callable[..., Path]] = {
-        "mp4": lambda: _video().write(run, path or default_path(run, "mp4"), **options),
-        "gif": lambda: _video().write(run, path or default_path(run, "gif"), **options),
+        "mp4": lambda: _video().write(run, path, **options),
+        "gif": lambda: _video().write(run, path, **options),
         "glb": lambda: _module("gltf").write(run, path, **options),
         "bvh": lambda: _module("bvh").write(run, path, **options),
         "report": lambda: _module("report").write(run, path),

@@ -3,8 +3,9 @@
 Data only: per gene its actuator, K-expression symbols, head length, Dc and constants, and the
 expression as a Python-syntax string over terminal names, with the exact definition of every
 function written in the file; the terminal -> sensor mapping; timestep, control interval,
-duration and output clipping. Loading never executes anything: expressions are parsed with
-`ast` into a tree that only calls the listed functions.
+duration and output clipping. Loading never executes anything: expressions are read by a
+small parser of their grammar (emot.export.grammar) into a tree that only calls the listed
+functions.
 """
 
 from __future__ import annotations

@@ -4,8 +4,8 @@ Defaults are the EMOT paper's Table 2 (what it leaves unstated, e.g. the share o
 in random heads, was measured): population 100, 50 generations, head 10, tournament 6,
 mutation 0.01, IS and RIS 0.1 with lengths 1-4, gene transposition 0.05, one-point 0.2,
 two-point 0.5, gene recombination 0.1, constant mutation 0.05, constant tuning 0.9,
-constants -6..6, functions + - * / IfNeg; the simulation (20 s at 0.01 s, 2000 slots) comes
-from the task and the character's model.
+constants -6..6, functions + - * / IfNeg; the simulation (the Jumper's: 20 s of 0.005 s
+physics steps, the programs every 0.01 s) comes from the task and the character's model.
 """
 
 from __future__ import annotations
