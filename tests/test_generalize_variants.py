@@ -195,3 +195,30 @@ def test_a_pinned_run_with_a_gain_outside_the_constant_range_loads(tmp_path: Pat
     text = formula.gene_text(run.engine.spec, best.genes[0, 0], best.dc[0, 0],
                              best.constants[0, 0])
     assert text == "ifneg(target[0] + 0.25, 6.0, target[1] * 10.0)"
+
+
+def test_the_formula_hop_branches_as_its_docstring_says() -> None:
+    """formula_hop.py's knee formula, read as the portable controller reads it (the four
+    functions only): push when flat, ahead and the knee near 0; knee back toward 0 first;
+    retract once the base pitches forward; wait while the target is off to the side; stand
+    on arrival."""
+    import formula_hop
+    import hand_hop
+
+    p = {"A": 7.0, "B": 1.5, "PITCH": 0.04, "RETURN": 4.0, "RETRACT": 9.0, "STOP": 0.05}
+    run = hand_hop.built("round")
+    content = formula_hop.content(run, formula_hop.knee(p))
+    knee = controller.parse_expression(content["genes"][1]["expression"],
+                                       set(content["functions"]), set(content["terminals"]))
+
+    def at(x: float, y: float, z: float, k1: float) -> float:
+        return knee({**dict.fromkeys(content["terminals"], 0.0), "target[0]": x,
+                     "target[1]": y, "target[2]": z, "k1": k1})
+
+    assert at(1.0, 0.0, -0.07, 0.0) == 7.0 + 1.5 * 1.0  # flat, ahead: push
+    assert at(1.0, 0.0, -0.07, -0.3) == -4.0 * -0.3  # the knee back toward 0 first
+    assert at(1.0, 0.0, 0.2, 0.5) == -9.0  # pitched forward: retract
+    assert at(1.0, 0.3, -0.07, 0.2) == -5.0 * 0.2  # off to the side: wait for the bearing
+    assert at(0.02, 0.0, -0.07, 0.2) == -5.0 * 0.2  # arrived: stand
+    assert set(content["functions"]) == {"add", "sub", "mul", "ifneg"}
+    controller.PortableController(content, mujoco.MjModel.from_xml_string(run.character.xml))
