@@ -4,7 +4,7 @@ Data only: per gene its actuator, K-expression symbols, head length, Dc and cons
 expression as a Python-syntax string over terminal names, with the exact definition of every
 function written in the file; the terminal -> sensor mapping; timestep, control interval,
 duration and output clipping. Loading never executes anything: expressions are read by a
-small parser of their grammar (emot.export.grammar) into a tree that only calls the listed
+small parser of their grammar (emot.gep.grammar) into a tree that only calls the listed
 functions.
 """
 
@@ -21,11 +21,11 @@ import mujoco
 import numpy as np
 
 from emot.errors import EmotError
-from emot.export import grammar, logfile
+from emot.export import logfile
 from emot.export.files import replacing
-from emot.export.grammar import Algebra
-from emot.gep import formula
+from emot.gep import formula, grammar
 from emot.gep.genome import GenomeSpec, Population
+from emot.gep.grammar import Algebra, program
 from emot.gep.primitives import BY_NAME
 from emot.sim.model import Character
 
@@ -151,32 +151,6 @@ def _check(path: Path, c: dict[str, Any]) -> None:
 
 
 T = TypeVar("T")
-MAX_EXPRESSION = 1_000_000  # characters: a head of 1000 writes under 100 000
-
-
-def walk(text: str, functions: set[str], terminals: set[str], algebra: Algebra[T]) -> T:
-    """An expression of the controller grammar (`emot.export.grammar`: + - *, unary -,
-    numbers, terminal names `name` or `name[i]`, calls of the listed functions with their
-    arity) in `algebra`. Nothing is executed; any depth of nesting is read."""
-    return grammar.fold(program(text, functions, terminals), algebra)
-
-
-def program(text: str, functions: set[str], terminals: set[str]) -> list[grammar.Instruction]:
-    """The expression's checked postfix instructions; EmotError naming what is wrong."""
-    shown = text if len(text) <= 80 else text[:77] + "..."
-    if len(text) > MAX_EXPRESSION:
-        raise EmotError(f"expression {shown!r} has {len(text)} characters; the limit is "
-                        f"{MAX_EXPRESSION}")
-    try:
-        instructions = grammar.postfix(text)
-    except SyntaxError as exc:
-        raise EmotError(f"expression {shown!r} is not valid: {exc.msg}") from None
-    unknown = set(functions) - set(BY_NAME)
-    arities = {name: BY_NAME[name].arity for name in set(functions) - unknown}
-    grammar.check(instructions, arities, terminals, shown)
-    return instructions
-
-
 Expr = Callable[[dict[str, float]], float]
 _FLOAT_OPS = {"+": lambda a, b: a + b, "-": lambda a, b: a - b, "*": lambda a, b: a * b}
 

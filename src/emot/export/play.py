@@ -2,7 +2,7 @@
 WebAssembly build (#16). Drag the target, push the character, change a constant.
 
 The page gets the run's model.xml and, per gene, its expression as the checked postfix
-instructions of the controller grammar (`emot.export.grammar`): the page evaluates them
+instructions of the controller grammar (`emot.gep.grammar`): the page evaluates them
 with a stack and executes nothing else (no `eval`, no `new Function`). Everything is
 inlined (three.js, the wasm loader, the wasm gzipped and base64-encoded): it opens offline
 from `file://`. The npm build's MuJoCo version may differ from the Python one; the page says
@@ -26,6 +26,7 @@ from emot.export import controller
 from emot.export.files import replacing
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory
+from emot.gep import grammar
 
 HERE = Path(__file__).resolve().parent
 VENDOR = HERE / "vendor"
@@ -50,7 +51,7 @@ def page_data(run: Path) -> dict[str, Any]:
     slot = {name: i for i, name in enumerate(terminals)}
     genes = []
     for gene in best["genes"]:
-        program = controller.program(gene["expression"], set(best["functions"]), set(slot))
+        program = grammar.program(gene["expression"], set(best["functions"]), set(slot))
         genes.append({"actuator": gene["actuator"],
                       "index": int(ctl._actuator(model, gene["actuator"])),
                       "clip": ctl.clip[gene["actuator"]],

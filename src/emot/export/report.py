@@ -22,6 +22,7 @@ from emot.export import controller, logfile
 from emot.export.files import replacing
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory, scenario_count
+from emot.gep import grammar
 
 HERE = Path(__file__).resolve().parent
 SIMPLIFY_BUDGET = 80  # sympy operations; bigger formulas are shown as they are
@@ -213,7 +214,7 @@ def _sympy_of(text: str, terminals: dict, functions: dict) -> Any:
                                  negate=lambda a: -a,
                                  binary=lambda op, a, b: ops[op](a, b),
                                  call=lambda name, args: functions[name](*args))
-    return controller.walk(text, set(functions), set(terminals), algebra)
+    return grammar.walk(text, set(functions), set(terminals), algebra)
 
 
 def _table(rows: list[tuple[str, str]]) -> str:

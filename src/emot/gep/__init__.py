@@ -7,6 +7,7 @@ configure()  # before any kernel is defined
 # ruff: noqa: E402
 
 from emot.gep.algorithm import Engine, GepConfig, GepState
+from emot.gep.encode import encode
 from emot.gep.evaluate import evaluate_cases, evaluate_each
 from emot.gep.genome import GenomeSpec, Population, random_population, validate
 from emot.gep.karva import Programs, compile_population
@@ -31,6 +32,7 @@ __all__ = [
     "Programs",
     "RegressionProblem",
     "compile_population",
+    "encode",
     "evaluate_cases",
     "evaluate_each",
     "random_population",

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Generic, TypeVar
 
 from emot.errors import EmotError
+from emot.gep.primitives import BY_NAME
 
 T = TypeVar("T")
 _TOKEN = re.compile(r"\s*(?:(?P<number>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)"
@@ -161,3 +162,29 @@ def check(program: list[Instruction], functions: dict[str, int], terminals: set[
         if ins[0] == "call" and functions.get(ins[1]) != ins[2]:
             raise EmotError(f"expression {shown!r}: {ins[1][:40]}() with {ins[2]} "
                             "arguments is not allowed")
+
+
+MAX_EXPRESSION = 1_000_000  # characters: a head of 1000 writes under 100 000
+
+
+def walk(text: str, functions: set[str], terminals: set[str], algebra: Algebra[T]) -> T:
+    """An expression of the controller grammar (this module's: + - *, unary -,
+    numbers, terminal names `name` or `name[i]`, calls of the listed functions with their
+    arity) in `algebra`. Nothing is executed; any depth of nesting is read."""
+    return fold(program(text, functions, terminals), algebra)
+
+
+def program(text: str, functions: set[str], terminals: set[str]) -> list[Instruction]:
+    """The expression's checked postfix instructions; EmotError naming what is wrong."""
+    shown = text if len(text) <= 80 else text[:77] + "..."
+    if len(text) > MAX_EXPRESSION:
+        raise EmotError(f"expression {shown!r} has {len(text)} characters; the limit is "
+                        f"{MAX_EXPRESSION}")
+    try:
+        instructions = postfix(text)
+    except SyntaxError as exc:
+        raise EmotError(f"expression {shown!r} is not valid: {exc.msg}") from None
+    unknown = set(functions) - set(BY_NAME)
+    arities = {name: BY_NAME[name].arity for name in set(functions) - unknown}
+    check(instructions, arities, terminals, shown)
+    return instructions
