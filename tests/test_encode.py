@@ -88,7 +88,7 @@ def test_the_experiments_hand_written_bearing_gene_is_the_encoded_law() -> None:
 
 
 @pytest.mark.parametrize(("text", "message"), [
-    ("sqrt(k1)", "sqrt() with 1 arguments is not allowed"),
+    ("sqrt(k1)", "calls sqrt(), which is not one of the functions (add, div, ifneg"),
     ("k1 + x", "'x', which is not a terminal"),
     ("-k1", "'neg' is not in the function set"),
     ("10 * k1", "10 lies outside the constant range -6..6"),

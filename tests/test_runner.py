@@ -109,7 +109,7 @@ def test_controller_file_of_another_format(tmp_path):
 def test_expressions_are_parsed_not_executed():
     with pytest.raises(EmotError, match="is not valid"):
         controller.parse_expression("__import__('os').system('x')", {"add"}, {"a"})
-    with pytest.raises(EmotError, match="not allowed"):  # a call of an unlisted function
+    with pytest.raises(EmotError, match=r"calls system\(\), which is not one of the functions"):
         controller.parse_expression("system(a)", {"add"}, {"a"})
     with pytest.raises(EmotError, match="not a terminal"):
         controller.parse_expression("b + 1", {"add"}, {"a"})

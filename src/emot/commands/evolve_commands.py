@@ -72,6 +72,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--start-from", type=Path, metavar="RUN", help="the first generation is "
                     "the last population of the finished run RUN (two stages: evolve it on "
                     "under another task, fitness or setting; the genomes must fit)")
+    ev.add_argument("--fix", action="append", metavar="ACTUATOR=FORMULA", help="hold this "
+                    "actuator's program as written, e.g. 'k3=-5 * k3' (the functions and "
+                    "terminals of the run, within its head), and evolve the others; repeat "
+                    "for more")
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
@@ -113,8 +117,23 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           stop_on_success=True if args.stop_on_success else None,
                           keep_passing=False if args.keep_fittest else None,
                           start_from=str(args.start_from) if args.start_from else None,
+                          fixed=_fixed(args.fix),
                           # a config copied from a second stage names its own start
                           start_digest="" if args.start_from else None)
+
+
+def _fixed(given: list[str] | None) -> dict[str, str] | None:
+    if not given:
+        return None
+    out = {}
+    for item in given:
+        actuator, sep, formula = item.partition("=")
+        if not sep or not actuator.strip() or not formula.strip():
+            raise EmotError(f"--fix wants ACTUATOR=FORMULA, e.g. 'k3=-5 * k3', not {item!r}")
+        if actuator.strip() in out:
+            raise EmotError(f"--fix names {actuator.strip()} twice")
+        out[actuator.strip()] = formula.strip()
+    return out
 
 
 def _pair(text: str | None) -> tuple[float, float] | None:
@@ -165,7 +184,7 @@ def _refuse_settings_with_resume(args: argparse.Namespace) -> None:
     names = ("population", "generations", "head", "seed", "duration", "threads", "config",
              "task", "no_cache", "force", "targets", "target_site", "target_radius",
              "start_yaw", "pose_noise", "starts", "aggregate", "selection", "stop_on_success",
-             "keep_fittest", "attempts", "start_from")
+             "keep_fittest", "attempts", "start_from", "fix")
     given = [f"--{n.replace('_', '-')}" for n in names if getattr(args, n) not in (None, False)]
     if given:
         raise EmotError(f"--resume continues the run as its config.toml says; drop "

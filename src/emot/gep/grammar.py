@@ -159,7 +159,10 @@ def check(program: list[Instruction], functions: dict[str, int], terminals: set[
         if ins[0] == "name" and ins[1] not in terminals:
             raise EmotError(f"expression {shown!r} reads {ins[1][:60]!r}, which is not a "
                             "terminal")
-        if ins[0] == "call" and functions.get(ins[1]) != ins[2]:
+        if ins[0] == "call" and ins[1] not in functions:
+            raise EmotError(f"expression {shown!r} calls {ins[1][:40]}(), which is not one "
+                            f"of the functions ({', '.join(sorted(functions))})")
+        if ins[0] == "call" and functions[ins[1]] != ins[2]:
             raise EmotError(f"expression {shown!r}: {ins[1][:40]}() with {ins[2]} "
                             "arguments is not allowed")
 

@@ -30,7 +30,7 @@ MAX_TARGETS = 1000  # each target is one more simulation per individual
 ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0],
                "stop_on_success": False, "keep_passing": False, "start_yaw": 0.0,
                "pose_noise": 0.0, "starts": 1, "aggregate": "mean", "start_from": "",
-               "start_digest": ""}
+               "start_digest": "", "fixed": {}}
 MAX_POSE_NOISE = 1.0  # radians: a "small start-pose noise", not a new pose
 AGGREGATES = ("mean", "worst")  # how an individual's scenarios make one fitness
 
@@ -84,6 +84,9 @@ class RunConfig:
     # the genomes must fit: the same functions, terminals, head, constants and size)
     start_from: str = ""
     start_digest: str = ""  # what start_from held when the run began (emot.run.start_from)
+    # genes held as written: actuator -> formula (emot.gep.encode), in every individual of
+    # every generation; evolution works on the other actuators' genes (a TOML table)
+    fixed: tuple[tuple[str, str], ...] = ()
     gep: GepConfig = field(default_factory=GepConfig)
 
     def __post_init__(self) -> None:
@@ -104,11 +107,26 @@ class RunConfig:
             raise EmotError(f"target_radius must be [inner, outer] metres, 0 <= inner <= "
                             f"outer, not {str(ring)[:40]}")
         object.__setattr__(self, "target_radius", tuple(float(v) for v in ring))
+        object.__setattr__(self, "fixed", _fixed(self.fixed))
         for name in ("start_yaw", "pose_noise"):  # 30 and 30.0: one setting, one run key
             value = getattr(self, name)
             if isinstance(value, int) and not isinstance(value, bool):
                 object.__setattr__(self, name, float(value))
         check(self)
+
+
+def _fixed(given: Any) -> tuple[tuple[str, str], ...]:
+    """`fixed` as sorted (actuator, formula) pairs, from a table or from pairs."""
+    pairs = list(given.items()) if isinstance(given, dict) else given
+    if not isinstance(pairs, list | tuple) or not all(
+            isinstance(p, list | tuple) and len(p) == 2
+            and all(isinstance(v, str) for v in p) for p in pairs):
+        raise EmotError(f"fixed must be a table of actuator = \"formula\", e.g. [fixed] k3 = "
+                        f"\"-5 * k3\", not {str(given)[:60]}")
+    names = [a for a, _ in pairs]
+    if len(set(names)) != len(names):
+        raise EmotError(f"fixed names an actuator twice: {sorted(names)}")
+    return tuple(sorted((a, f) for a, f in pairs))
 
 
 def check(c: RunConfig) -> None:
@@ -176,6 +194,7 @@ def to_dict(c: RunConfig) -> dict[str, Any]:
         return list(v) if isinstance(v, tuple) else v
 
     out = {k: plain(v) for k, v in dataclasses.asdict(c).items() if k != "gep"}
+    out["fixed"] = dict(c.fixed)
     out["gep"] = {k: plain(v) for k, v in dataclasses.asdict(c.gep).items()}
     return out
 

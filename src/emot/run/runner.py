@@ -30,8 +30,10 @@ from emot.export import controller, logfile
 from emot.export.files import replacing
 from emot.export.trajectory import trajectory_name
 from emot.gep.algorithm import Engine, GepState
+from emot.gep.encode import encode
 from emot.gep.fitness import adjusted, normalized
 from emot.gep.genome import GenomeSpec, Population, validate
+from emot.gep.held import Gene, HeldEngine
 from emot.run import checkpoint, start_from, starts, targets, trust
 from emot.run import config as cfg
 from emot.run.measure import Simulation, simulate
@@ -53,7 +55,7 @@ class Run:
     config: cfg.RunConfig
     task: Task
     character: Character
-    engine: Engine
+    engine: Engine | HeldEngine
     sim: Simulation
     executor: Any = None  # a concurrent.futures.Executor for the simulations (e.g. Dask)
     workers: int = 0  # the executor's workers: chunks per generation (0: this machine's cores)
@@ -130,8 +132,25 @@ def build(folder: Path, config: cfg.RunConfig, xml: str | None = None,
     sim = Simulation(n_steps, config.frame_every or task.frame_every,
                      config.control_interval or task.control_interval, config.threads)
     _check_memory(config, task, character, sim)
-    return Run(folder, config, task, character, Engine(spec, config.gep), sim, executor,
-               workers, given)
+    engine = Engine(spec, config.gep)
+    if config.fixed:
+        engine = HeldEngine(engine, held_genes(spec, character, config.fixed))
+    return Run(folder, config, task, character, engine, sim, executor, workers, given)
+
+
+def held_genes(spec: GenomeSpec, character: Character, fixed: tuple[tuple[str, str], ...]
+               ) -> dict[int, Gene]:
+    """`config.fixed`'s formulas as genes, by the index of the actuator each drives."""
+    out = {}
+    for actuator, text in fixed:
+        if actuator not in character.actuators:
+            raise EmotError(f"fixed names {actuator[:40]!r}, which is not an actuator of "
+                            f"this character ({', '.join(character.actuators)})")
+        try:
+            out[character.actuators.index(actuator)] = encode(spec, text)
+        except EmotError as exc:
+            raise EmotError(f"fixed {actuator}: {exc}") from None
+    return out
 
 
 def _check_memory(config: cfg.RunConfig, task: Task, character: Character,
@@ -277,8 +296,9 @@ def evolve(config: cfg.RunConfig, folder: Path, force: bool = False,
         (folder / "log.jsonl").write_text("")
         rng = np.random.default_rng(config.seed)
         state = run.engine.init(rng)  # drawn either way: a given start uses the same stream
-        if first is not None:
-            state = dataclasses.replace(state, population=first)
+        if first is not None:  # the source's genes, with this run's held ones
+            held = run.engine.hold(first) if isinstance(run.engine, HeldEngine) else first
+            state = dataclasses.replace(state, population=held)
         run.files = checkpoint.digests(folder)
         checkpoint.write(folder / "checkpoint", checkpoint.Checkpoint(
             state, rng.bit_generator.state, None, run.files))
