@@ -89,6 +89,7 @@ def test_the_command_line_holds_genes(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr
     best = json.loads((tmp_path / "run" / "best.json").read_text())
     assert best["genes"][3]["expression"] == "-5.0 * k3"
+    assert "k3 = -5.0 * k3  (held: --fix)" in proc.stdout
     proc = emot(*base, "--out", str(tmp_path / "bad"), "--fix", "k3")
     assert proc.returncode == 2 and "--fix wants ACTUATOR=FORMULA" in proc.stderr
     proc = emot("evolve", "jumper", "--out", str(tmp_path / "run"), "--resume", "--fix",

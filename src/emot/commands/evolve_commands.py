@@ -320,5 +320,9 @@ def summary(result: runner.RunResult) -> None:
                  "each)") if len(scenarios) > 1 else ""
         print(f"motion quality{which}: {'passes' if q['all_passed'] else 'fails'} "
               f"({describe(q['values'], q['passed'])})")
+    from emot.run import config as cfg
+
+    held = {a for a, _ in cfg.load_run(result.folder).fixed}
     for gene in result.best["genes"]:
-        print(f"  {gene['actuator']} = {gene['expression']}")
+        mark = "  (held: --fix)" if gene["actuator"] in held else ""
+        print(f"  {gene['actuator']} = {gene['expression']}{mark}")
