@@ -40,6 +40,10 @@ def test_held_genes_are_in_every_individual_and_the_others_evolve(tmp_path: Path
     assert len(_texts(run, last, 1)) > 1  # the knee's genes still vary
     genes = {g["actuator"]: g["expression"] for g in result.best["genes"]}
     assert genes["k3"] == "-5.0 * k3" and genes["k0"].startswith("ifneg(target[0] + 0.25")
+    from emot.export import report
+
+    page = report.render(tmp_path / "run")
+    assert page.count("held as written (fixed), not evolved") == 2  # k0 and k3, not k1, k2
     # the same random stream as without holding: the first generation's other genes match
     free = runner.build(tmp_path / "free", cfg.replace(TINY, fixed={}))
     held = runner.build(tmp_path / "run", TINY)
@@ -66,10 +70,13 @@ def test_the_table_round_trips_and_old_runs_keep_their_key() -> None:
 
 
 @pytest.mark.parametrize(("fixed", "message"), [
-    ({"k9": "k1"}, r"'k9', which is not an actuator of this character \(k0, k1, k2, k3\)"),
+    ({"k9": "k1"}, r"fixed: 'k9' is not an actuator of this character \(k0, k1, k2, k3\)"),
+    ({"k3": "k3 / 2"}, r"'/' is not in the grammar: write a division as div\(x, y\)"),
+    ({"k3": "k3 + foo"}, r"reads 'foo', which is not a terminal \(base_pos\[0\], "),
     ({"k3": "sqrt(k3)"}, "fixed k3: .*calls sqrt\\(\\), which is not one of the functions"),
     ({"k3": "10 * k3"}, "fixed k3: .*10 lies outside the constant range -6..6"),
-    ({"k3": "k1 * (k1 * (k1 * (k1 * (k1 * k1))))"}, "fixed k3: .*does not fit a head of 5"),
+    ({"k3": "k1 * (k1 * (k1 * (k1 * (k1 * k1))))"},
+     r"fixed k3: .*does not fit a head of 5: .* \(a head of 9 holds it\)"),
     ({"k3": 5}, "fixed must be a table of actuator"),
 ])
 def test_what_cannot_be_held_is_one_clear_error(tmp_path: Path, fixed, message) -> None:
@@ -89,9 +96,22 @@ def test_the_command_line_holds_genes(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr
     best = json.loads((tmp_path / "run" / "best.json").read_text())
     assert best["genes"][3]["expression"] == "-5.0 * k3"
-    assert "k3 = -5.0 * k3  (held: --fix)" in proc.stdout
+    assert "k3 = -5.0 * k3  (held as written: fixed)" in proc.stdout
     proc = emot(*base, "--out", str(tmp_path / "bad"), "--fix", "k3")
     assert proc.returncode == 2 and "--fix wants ACTUATOR=FORMULA" in proc.stderr
     proc = emot("evolve", "jumper", "--out", str(tmp_path / "run"), "--resume", "--fix",
                 f"k3={HEAD}")
     assert proc.returncode == 2 and "drop --fix" in proc.stderr
+
+
+def test_fix_adds_to_a_config_files_table_and_resume_takes_no_settings(tmp_path: Path) -> None:
+    import emot
+    from emot.cli import build_parser
+    from emot.commands.evolve_commands import resolve_config
+
+    path = tmp_path / "c.toml"
+    path.write_text(cfg.dumps(cfg.replace(TINY, fixed={"k1": "k1 * 2", "k3": "k3"})))
+    args = build_parser().parse_args(["evolve", "--config", str(path), "--fix", f"k3={HEAD}"])
+    assert dict(resolve_config(args).fixed) == {"k1": "k1 * 2", "k3": HEAD}
+    with pytest.raises(EmotError, match="drop fixed, generations"):
+        emot.evolve(out=tmp_path / "r", resume=True, fixed={"k3": "k2"}, generations=9)

@@ -86,7 +86,9 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
     output on stderr. `executor` (any concurrent.futures.Executor, e.g. a Dask client's)
     simulates on its workers, in `workers` chunks a generation (0: this machine's cores).
     `attempts`: up to this many independent runs until one passes the task's success
-    (`run_attempts`); the result is the one that passed, or the last.
+    (`run_attempts`); the result is the one that passed, or the last. `fixed={"k3": "-5 *
+    k3"}` holds those actuators' programs as written (`--fix`). `resume=True` continues the
+    run in `out` as its config.toml says (no settings beside it).
     """
     given_task = task if isinstance(task, Task) else None
     conf = run_config(config, character, None if given_task else task, **given)
@@ -96,6 +98,10 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
     if resume:
         if attempts != 1:
             raise EmotError("resume continues one run; attempts apply to a new one")
+        if given or config is not None:  # as the CLI's --resume: nothing given is ignored
+            names = sorted(given) + (["config"] if config is not None else [])
+            raise EmotError(f"resume continues the run as its config.toml says; drop "
+                            f"{', '.join(names)} (or start a new run in another folder)")
         return _resume(folder, given_task, video, glb, report, progress, hooks, executor,
                        workers, trust)
     result = run_attempts(conf, folder, attempts, force, given_task, progress, hooks,

@@ -75,7 +75,7 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--fix", action="append", metavar="ACTUATOR=FORMULA", help="hold this "
                     "actuator's program as written, e.g. 'k3=-5 * k3' (the functions and "
                     "terminals of the run, within its head), and evolve the others; repeat "
-                    "for more")
+                    "for more (added to a --config file's [fixed] table)")
     ev.add_argument("--threads", type=int, help="physics threads (default: all cores)")
     ev.add_argument("--no-cache", action="store_true", help="simulate every individual, "
                     "even one whose programs were already simulated")
@@ -117,21 +117,27 @@ def resolve_config(args: argparse.Namespace) -> cfg.RunConfig:
                           stop_on_success=True if args.stop_on_success else None,
                           keep_passing=False if args.keep_fittest else None,
                           start_from=str(args.start_from) if args.start_from else None,
-                          fixed=_fixed(args.fix),
+                          fixed=_fixed(args.fix, args.config),
                           # a config copied from a second stage names its own start
                           start_digest="" if args.start_from else None)
 
 
-def _fixed(given: list[str] | None) -> dict[str, str] | None:
+def _fixed(given: list[str] | None, config: Path | None) -> dict[str, str] | None:
+    """--fix's formulas, added to the --config file's [fixed] table (a joint both name:
+    --fix's)."""
     if not given:
         return None
-    out = {}
+    from emot.run import config as cfg
+
+    out = dict(cfg.load(config).fixed) if config else {}
+    named = set()
     for item in given:
         actuator, sep, formula = item.partition("=")
         if not sep or not actuator.strip() or not formula.strip():
             raise EmotError(f"--fix wants ACTUATOR=FORMULA, e.g. 'k3=-5 * k3', not {item!r}")
-        if actuator.strip() in out:
+        if actuator.strip() in named:
             raise EmotError(f"--fix names {actuator.strip()} twice")
+        named.add(actuator.strip())
         out[actuator.strip()] = formula.strip()
     return out
 
@@ -324,5 +330,5 @@ def summary(result: runner.RunResult) -> None:
 
     held = {a for a, _ in cfg.load_run(result.folder).fixed}
     for gene in result.best["genes"]:
-        mark = "  (held: --fix)" if gene["actuator"] in held else ""
+        mark = "  (held as written: fixed)" if gene["actuator"] in held else ""
         print(f"  {gene['actuator']} = {gene['expression']}{mark}")

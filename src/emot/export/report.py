@@ -275,7 +275,8 @@ def render(run: Path, fps: float = 30.0) -> str:
                         ("wall time", f"{sum(x['wall_s'] for x in log):.1f} s"),
                         ("simulated duration", f"{best['duration']:g} s at "
                                                f"{best['timestep']:g} s steps")])
-    rows = "".join(_formula_row(f) for f in formulas(best))
+    held = set(config.get("fixed") or {})  # written by hand (--fix), not evolved
+    rows = "".join(_formula_row(f, f["actuator"] in held) for f in formulas(best))
     task = best.get("task") or Path(str(config.get("task", "run"))).stem
     page = (HERE / "report_template.html").read_text()
     replacements = {
@@ -341,12 +342,13 @@ def _definitions(best: dict[str, Any]) -> str:
     return f'<ul class="definitions">{items}</ul>'
 
 
-def _formula_row(f: dict[str, str]) -> str:
+def _formula_row(f: dict[str, str], held: bool = False) -> str:
     simpler = (f'<p class="same">the same function, shorter:</p><pre>'
                f'{html.escape(f["simplified"])}</pre>' if f["simplified"] else "")
     typeset = ("" if f["latex"].startswith("(") else
                f'<div class="tex" data-tex="{html.escape(f["latex"], quote=True)}"></div>')
-    return (f"<tr><th>{html.escape(f['actuator'])}</th><td><pre class=\"exact\">"
+    mark = '<p class="held">held as written (fixed), not evolved</p>' if held else ""
+    return (f"<tr><th>{html.escape(f['actuator'])}</th><td>{mark}<pre class=\"exact\">"
             f"{html.escape(f['expression'])}</pre>{simpler}{typeset}<details><summary>LaTeX "
             f"source</summary><pre>{html.escape(f['latex'])}</pre></details></td></tr>")
 

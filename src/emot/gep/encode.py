@@ -81,7 +81,8 @@ def encode(spec: GenomeSpec, text: str) -> tuple[np.ndarray, np.ndarray, np.ndar
     late = [k for k, n in enumerate(nodes) if n.children]
     if late and late[-1] >= spec.head:
         raise EmotError(f"formula {shown!r} does not fit a head of {spec.head}: written in "
-                        f"level order its functions reach position {late[-1] + 1}")
+                        f"level order its functions reach position {late[-1] + 1} (a head "
+                        f"of {late[-1] + 1} holds it)")
     numbers = [n.value for n in nodes if n.symbol == CONSTANT_MARKER]
     _check_numbers(spec, numbers, shown)
     index = {name: i for i, name in enumerate(spec.symbol_names)}
@@ -109,7 +110,7 @@ def _check_numbers(spec: GenomeSpec, numbers: list[float], shown: str) -> None:
         if not lo <= v <= hi:
             raise EmotError(f"formula {shown!r}: {v:g} lies outside the constant range "
                             f"{lo:g}..{hi:g} (write it as a product, e.g. 5 * 2, or widen "
-                            "the range)")
+                            "the range: constant_range)")
         if spec.integer_constants and v != round(v):
             raise EmotError(f"formula {shown!r}: {v:g} is not whole, and the constants are "
                             "integers")

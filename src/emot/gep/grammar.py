@@ -47,6 +47,8 @@ def _tokens(text: str) -> list[tuple[str, str]]:
         if match is None or match.end() == at:
             if text[at:].strip() == "":
                 break
+            if text[at:].lstrip().startswith("/"):
+                raise SyntaxError("'/' is not in the grammar: write a division as div(x, y)")
             raise SyntaxError(f"unexpected {text[at:at + 12].strip()!r}")
         kind = match.lastgroup
         value = match.group(kind)
@@ -157,14 +159,16 @@ def check(program: list[Instruction], functions: dict[str, int], terminals: set[
     """Every name a terminal, every call a listed function with its arity."""
     for ins in program:
         if ins[0] == "name" and ins[1] not in terminals:
+            known = sorted(terminals)
+            listed = ", ".join(known[:12]) + (", ..." if len(known) > 12 else "")
             raise EmotError(f"expression {shown!r} reads {ins[1][:60]!r}, which is not a "
-                            "terminal")
+                            f"terminal ({listed})")
         if ins[0] == "call" and ins[1] not in functions:
             raise EmotError(f"expression {shown!r} calls {ins[1][:40]}(), which is not one "
                             f"of the functions ({', '.join(sorted(functions))})")
         if ins[0] == "call" and functions[ins[1]] != ins[2]:
             raise EmotError(f"expression {shown!r}: {ins[1][:40]}() with {ins[2]} "
-                            "arguments is not allowed")
+                            f"arguments is not allowed (it takes {functions[ins[1]]})")
 
 
 MAX_EXPRESSION = 1_000_000  # characters: a head of 1000 writes under 100 000

@@ -144,8 +144,8 @@ def held_genes(spec: GenomeSpec, character: Character, fixed: tuple[tuple[str, s
     out = {}
     for actuator, text in fixed:
         if actuator not in character.actuators:
-            raise EmotError(f"fixed names {actuator[:40]!r}, which is not an actuator of "
-                            f"this character ({', '.join(character.actuators)})")
+            raise EmotError(f"fixed: {actuator[:40]!r} is not an actuator of this "
+                            f"character ({', '.join(character.actuators)})")
         try:
             out[character.actuators.index(actuator)] = encode(spec, text)
         except EmotError as exc:
