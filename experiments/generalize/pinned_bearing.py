@@ -20,7 +20,10 @@ held-out targets as every row is (generalize.verdict).
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
 verdicts in heldout/pinned+GAIN-KEY.json. A run cut short starts again from nothing (the
-pin lives in this script's engine, which `emot resume` does not know).
+pin lives in this script's engine, which `emot resume` does not know). emot itself now
+holds genes (`emot evolve --fix 'k0=...'`, RunConfig.fixed: the whole gene written, exact
+resume, constants within the run's range); this script keeps its own pin, which writes the
+law's ORF only and allows a gain of 10, so that its runs stay the runs RESULTS.md reports.
 """
 
 from __future__ import annotations
