@@ -46,6 +46,36 @@ def test_express_errors(args, message):
     assert message in err and len(err.strip().splitlines()) == 1
 
 
+@pytest.mark.parametrize("orf", ["Q*+-abcd", "-b*ba", "*Qb+ab", "-*Qabb", "+*Nabc", "a"])
+def test_encode_writes_back_what_express_reads(capsys, orf):
+    """Ferreira's K-expressions (2001, and the multigenic example above): express, then
+    encode its expression, gives the ORF back, in the shortest head that holds it."""
+    assert main(["gep", "express", orf, "--json"]) == 0
+    text = json.loads(capsys.readouterr().out)["genes"][0]["expression"]
+    assert main(["gep", "encode", text, "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["orf"] == orf and out["expression"] == text
+
+
+def test_encode_fills_a_whole_gene(capsys):
+    assert main(["gep", "encode", "sqrt((a + b) * (c - d))", "--head", "6", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["gene"] == "Q*+-abcd" + "a" * 5 and (out["head"], out["tail"]) == (6, 7)
+
+
+@pytest.mark.parametrize("args,message", [
+    (["a + 2"], "no numbers"),
+    (["min(a, b)"], "min() has no one-letter symbol"),
+    (["ab + c"], "single lowercase letters, not 'ab'"),
+    (["a / b"], "write a division as div(x, y)"),
+    (["(a + b) * (c + d)", "--head", "2"], "does not fit a head of 2"),
+])
+def test_encode_errors(args, message):
+    code, out, err = run("gep", "encode", *args)
+    assert code == 2 and out == ""
+    assert message in err and len(err.strip().splitlines()) == 1
+
+
 def test_regress_json(sr_csv):
     code, out, err = run("regress", str(sr_csv), "--target", "y", "--runs", "3", "--json")
     assert code == 0, err

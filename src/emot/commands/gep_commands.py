@@ -12,11 +12,12 @@ from pathlib import Path
 import numpy as np
 
 from emot.errors import EmotError
-from emot.gep import formula, reference
+from emot.gep import formula, grammar, reference
 from emot.gep.algorithm import Engine, GepConfig
+from emot.gep.encode import encode
 from emot.gep.genome import GenomeSpec
-from emot.gep.notation import infer_genes, parse_written, spec_for_written
-from emot.gep.primitives import BY_CHAR, lookup
+from emot.gep.notation import infer_genes, parse_written, spec_for_written, to_written
+from emot.gep.primitives import BY_CHAR, BY_NAME, lookup
 from emot.gep.regression import RegressionProblem, run_regressions
 
 
@@ -33,6 +34,14 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ex.add_argument("--at", help="evaluate at values, e.g. a=1.5,b=2")
     ex.add_argument("--json", action="store_true", help="print JSON")
     ex.set_defaults(handler=express)
+    en = gep_sub.add_parser("encode", help="write a formula as a K-expression (express's "
+                            "inverse)", epilog=f"functions: {letters}; terminals: lowercase "
+                            "letters; a division is div(x, y)")
+    en.add_argument("formula", help="e.g. 'sqrt((a + b) * (c - d))'")
+    en.add_argument("--head", type=int, help="head length: the whole gene, its tail filled "
+                    "(default: the ORF alone, in the shortest head that holds it)")
+    en.add_argument("--json", action="store_true", help="print JSON")
+    en.set_defaults(handler=encode_command)
     _add_regress(sub)
 
 
@@ -78,6 +87,52 @@ def express(args: argparse.Namespace) -> int:
         print(json.dumps(report))
     else:
         _print_report(report)
+    return 0
+
+
+def encode_command(args: argparse.Namespace) -> int:
+    """A formula as a written chromosome: its functions and one-letter terminals, level
+    order (emot.gep.encode); with --head, the whole gene."""
+    text = args.formula
+    if args.head is not None and args.head < 1:
+        raise EmotError(f"--head must be at least 1, not {args.head}")
+    try:
+        program = grammar.postfix(text)
+    except SyntaxError as exc:
+        raise EmotError(f"formula {text[:80]!r} is not valid: {exc.msg}") from None
+    if any(ins[0] == "number" for ins in program):
+        raise EmotError("a written chromosome has no numbers: write constants as terminals")
+    terminals = sorted({ins[1] for ins in program if ins[0] == "name"})
+    bad = [t for t in terminals if not ("a" <= t <= "z" and len(t) == 1)]
+    if bad:
+        raise EmotError(f"terminals of a written chromosome are single lowercase letters, "
+                        f"not {bad[0][:20]!r}")
+    used = {ins[1] for ins in program if ins[0] == "call"} | {"neg" for ins in program
+                                                                 if ins[0] == "neg"}
+    used |= {{"+": "add", "-": "sub", "*": "mul"}[ins[1]] for ins in program
+             if ins[0] == "binary"}
+    unknown = sorted(u for u in used if u not in BY_NAME or BY_NAME[u].char is None)
+    if unknown:
+        raise EmotError(f"{unknown[0][:20]}() has no one-letter symbol; written chromosomes "
+                        f"use {', '.join(p.name for p in BY_CHAR.values())}")
+    functions = tuple(sorted(used or {"add"}, key=lambda f: BY_NAME[f].opcode))
+    longest = GenomeSpec(functions, tuple(terminals), head=max(1, len(program)))
+    symbols = encode(longest, text)[0]
+    orf = len(program)  # one symbol per node, in level order
+    shortest = 1 + max((k for k in range(orf) if symbols[k] < longest.n_functions), default=0)
+    spec = GenomeSpec(functions, tuple(terminals), head=args.head or shortest)
+    symbols = encode(spec, text)[0]
+    written = to_written(spec, symbols)
+    out = {"orf": written[:orf], "head": spec.head, "tail": spec.tail,
+           "gene": written if args.head else None, "expression":
+           formula.gene_text(spec, symbols)}
+    if args.json:
+        print(json.dumps(out))
+    else:
+        print(f"ORF {out['orf']} (head {spec.head}, tail {spec.tail})")
+        if args.head:
+            print(f"gene {written}")
+        print(f"  expression: {out['expression']}")
     return 0
 
 
@@ -276,4 +331,4 @@ def regression_runs(engine: Engine, problem: RegressionProblem, generations: int
     }
 
 
-__all__ = ["add_parsers", "express", "regress"]
+__all__ = ["add_parsers", "encode_command", "express", "regress"]
