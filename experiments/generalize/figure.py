@@ -2,6 +2,7 @@
 the cached verdicts (heldout/KEY.json; run generalize.py first).
 
 Left: held-out targets reached per run, by the old notion (within 10 %) and animator-grade.
+The last row is pinned_bearing.py's on the round base (its bearing pinned, gain 10).
 Right: where each run's controller ends — its median held-out distance against the median
 fastest joint over the last second — with the animator-grade corner shaded: a run there
 arrives and stands still; steering runs sit top left (they arrive and keep moving), runs
@@ -13,16 +14,23 @@ that stand still bottom right.
 from __future__ import annotations
 
 import argparse
+import json
 from pathlib import Path
 
 import generalize as driver  # this folder's driver: its runs and their flags
 import matplotlib.pyplot as plt
 import numpy as np
+import pinned_bearing
 
 HERE = Path(__file__).resolve().parent
+# as pinned_bearing.py was given it, from the repository's root: a run's key holds the text
+ROUND = "experiments/generalize/variants/jumper_round.py"
 ROWS = (("--sizes", "0"), ("--sizes", "4"), ("--sizes", "4", "--population", "200"),
-        ("--sizes", "8"), ("--sizes", "16"))
-COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd")
+        ("--sizes", "8"), ("--sizes", "16"),
+        # pinned_bearing.py's row: the bearing pinned (turn, gain 10) on the round base
+        ("--sizes", "4", "--population", "200", "--task", ROUND))
+PINNED = {ROWS[-1]: (10.0, "turn")}
+COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e")
 
 
 def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
@@ -31,10 +39,18 @@ def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
     driver.add_row_flags(p)
     a = p.parse_args([*flags, "--seeds", "1-10", "--root", str(root)])
     size = int(a.sizes)
-    found = [driver.held_out(root, c) for c in driver.row_configs(a, size)]
+    configs = driver.row_configs(a, size)
+    if flags in PINNED:
+        paths = [root / "heldout" / f"{pinned_bearing.name(c, *PINNED[flags])}.json"
+                 for c in configs]
+        found = [json.loads(p.read_text()) if p.exists() else None for p in paths]
+    else:
+        found = [driver.held_out(root, c) for c in configs]
     label = "1 (packaged)" if size == 0 else str(size)
     if a.population:
         label += f", pop. {a.population}"
+    if flags in PINNED:
+        label += ",\npinned, round"
     return label, [h for h in found if h is not None]
 
 

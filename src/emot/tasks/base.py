@@ -57,7 +57,7 @@ class Task:
     measure: Callable[[TaskTrace], Measures]
     score: Callable[[Measures, Context], np.ndarray] | None = None
     duration: float = 20.0
-    frame_every: int = 1  # physics steps per recorded frame (the Jumper's 2: one per 0.01 s)
+    frame_every: int = 1  # physics steps per recorded frame: 2000 slots over 20 s at 0.01 s
     control_interval: int = 1  # physics steps per control step (the programs' step)
     record: tuple[str, ...] = ("sensordata", "qpos", "qvel")
     scenarios: tuple[Scenario, ...] = (Scenario(),)
