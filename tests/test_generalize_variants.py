@@ -7,6 +7,7 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
+import pytest
 
 from emot.export import controller
 from emot.gep import formula
@@ -180,7 +181,6 @@ def test_the_hand_hop_reaches_a_target_on_the_round_base_and_falls_on_the_square
 def test_a_pinned_run_with_a_gain_outside_the_constant_range_loads(tmp_path: Path) -> None:
     """pinned_bearing.load reads back a pinned run whose bearing gain (10) lies outside Table
     2's constant range, which generalize.load refuses, and its best's bearing is the law."""
-    import pytest
 
     from emot.errors import EmotError
     from emot.run import generalize
@@ -222,3 +222,22 @@ def test_the_formula_hop_branches_as_its_docstring_says() -> None:
     assert at(0.02, 0.0, -0.07, 0.2) == -5.0 * 0.2  # arrived: stand
     assert set(content["functions"]) == {"add", "sub", "mul", "ifneg"}
     controller.PortableController(content, mujoco.MjModel.from_xml_string(run.character.xml))
+
+
+def test_the_head_priced_variant_charges_a_strike_a_whole_target_at_every_phase() -> None:
+    """variants/jumper_round_head.py: a motion whose head hit anything costs its distance + 1
+    at generation 1 as at the last; one without a strike scores as packaged."""
+    sys.path.insert(0, str(HERE / "variants"))
+    import jumper_round_head
+
+    from emot.tasks import jumper
+    from emot.tasks.base import Context
+
+    m = {"distance": np.array([0.3, 0.3]), "head_hits": np.array([2.0, 0.0]),
+         "timing": np.array([0.1, 0.1]), "angle_sum": np.array([0.2, 0.2]),
+         "still": np.array([3.0, 3.0]), "root_speed": np.array([0.1, 0.1]),
+         "chatter": np.array([1.5, 1.5]), "penetration": np.array([0.008, 0.008])}
+    for generation in (1, 25, 50):
+        c = Context(generation, 50)
+        ours, packaged = jumper_round_head.score(m, c), jumper.score(m, c)
+        assert ours[0] == pytest.approx(1.3) and ours[1] == packaged[1]
