@@ -136,8 +136,9 @@ def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportio
         result = runner._loop(run, state, rng, ())  # evolve()'s loop, with this engine
     finally:
         lock.release()
-    return {**sweep.summarize(config, result), "key": name(config, gain, law), "gain": gain,
-            "law": law}
+    # the key the run began under (the folder's name): a key depends on the task's code,
+    # which an edit during a long sweep would change under a key computed again here
+    return {**sweep.summarize(config, result), "key": folder.name, "gain": gain, "law": law}
 
 
 def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
@@ -149,8 +150,8 @@ def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
         with ProcessPoolExecutor(a.workers) as pool:
             jobs = {pool.submit(run_one, cfg.replace(c, threads=threads), str(root), a.gain,
                                 a.law): c for c in todo}
-            for job, c in jobs.items():
-                path = root / "results" / f"{name(c, a.gain, a.law)}.json"
+            for job, c in jobs.items():  # under the paths the sweep began with
+                path = paths[configs.index(c)]
                 path.write_text(json.dumps(job.result(), indent=1) + "\n")
     return [json.loads(p.read_text()) if p.exists() else None for p in paths]
 
