@@ -64,9 +64,12 @@ def test_the_table_round_trips_and_old_runs_keep_their_key() -> None:
     text = cfg.dumps(TINY)
     assert '[fixed]\nk0 = "ifneg(target[0] + 0.25, 6, target[1] * 5)"\nk3 = "-5 * k3"' in text
     assert cfg.loads(text) == TINY
-    plain = cfg.replace(TINY, fixed=())
-    assert key(plain) == key(cfg.loads(cfg.dumps(plain).replace("[fixed]\n", "")))
-    assert key(plain) != key(TINY)
+    assert key(cfg.replace(TINY, fixed=())) != key(TINY)
+    # a run cached before `fixed` existed (generalize.py's four-target row, seed 1) is still
+    # found under the key this code gives its config
+    row = cfg.replace(cfg.RunConfig(), seed=1, targets=4)
+    results = Path(__file__).resolve().parents[1] / "experiments" / "generalize" / "results"
+    assert (results / f"{key(row)}.json").exists()
 
 
 @pytest.mark.parametrize(("fixed", "message"), [

@@ -5,10 +5,10 @@ terminal names, calls such as `ifneg(x, y, z)`) becomes one gene of a `GenomeSpe
 expression tree written in level order (Karva), every function within the head, every
 number a `?` whose Dc entry points at the slot of the gene's constant array that holds its
 value (equal numbers share one; the n-th `?` in level order reads Dc[n], as the decoder
-does). The rest of the gene, which the
-decoder never reads, is filled with the first terminal (Dc and constants with 0, or the
-range's nearest value). Decoding the result gives back the formula: `gene_text` writes it
-again (up to the spacing and parentheses it chooses), and it computes the same values.
+does). The rest of the gene, which the decoder never reads, is filled with the first
+terminal (Dc and constants with 0, or the range's nearest value). Decoding the result gives
+back the formula: `gene_text` writes it again (up to the spacing and parentheses it
+chooses), and it computes the same values.
 """
 
 from __future__ import annotations
