@@ -224,6 +224,44 @@ def test_the_formula_hop_branches_as_its_docstring_says() -> None:
     controller.PortableController(content, mujoco.MjModel.from_xml_string(run.character.xml))
 
 
+def test_the_clock_hop_branches_as_its_docstring_says() -> None:
+    """clock_hop.py's formulas, read as the portable controller reads them (sin among the
+    functions, `t` a terminal): push inside the clock's window while flat and ahead, at the
+    clipped amplitude; retract outside it or while pitched; back to 0 off to the side and on
+    arrival; the bearing turns only while flat."""
+    import math
+
+    import clock_hop
+    import hand_hop
+
+    run = hand_hop.built("round")
+    hop = hand_hop.Hop(flat=0.05)
+    bearing_text, knee_text = clock_hop.formulas(hop, 0.3)
+    names = set(controller.terminals(run.character))
+    functions = {"add", "sub", "mul", "ifneg", "sin"}
+    knee = controller.parse_expression(knee_text, functions, names)
+    bearing = controller.parse_expression(bearing_text, functions, names)
+
+    def at(f, x: float, y: float, z: float, k1: float = 0.0, t: float = 0.0) -> float:
+        return f({**dict.fromkeys(names, 0.0), "target[0]": x, "target[1]": y,
+                  "target[2]": z, "k1": k1, "t": t})
+
+    push, rest = hop.cycle / 4, 3 * hop.cycle / 4  # sin(W t) = 1 and -1
+    assert at(knee, 1.0, 0.0, -0.07, t=push) == 11.5  # 6 + 1 / 0.045 clipped
+    assert math.isclose(at(knee, 0.1, 0.0, -0.07, t=push), 6 + 0.1 / 0.045)
+    assert at(knee, 0.05, 0.0, -0.07, t=push) == 7.5  # clipped from below
+    assert at(knee, 1.0, 0.0, -0.07, t=rest) == -11.5  # outside the window: retract
+    assert at(knee, 1.0, 0.0, 0.0, t=push) == -11.5  # pitched (7 cm up): retract
+    assert at(knee, 1.0, 0.3, -0.07, k1=0.2, t=push) == -5.0 * 0.2  # off to the side
+    assert at(knee, 0.02, 0.0, -0.07, k1=0.2, t=push) == -5.0 * 0.2  # arrived: stand
+    assert at(bearing, 1.0, 0.3, -0.07) == 10.0 * 0.3  # flat: the pinned turn law
+    assert at(bearing, -1.0, 0.3, -0.07) == 6.0  # behind: turn
+    assert at(bearing, 1.0, 0.3, 0.0) == 0.0  # pitched: hold
+    content = clock_hop.clock_content(run, hop, 0.3)
+    assert [g["expression"] for g in content["genes"][:2]] == [bearing_text, knee_text]
+    controller.PortableController(content, mujoco.MjModel.from_xml_string(run.character.xml))
+
+
 def test_the_head_priced_variant_charges_a_strike_a_whole_target_at_every_phase() -> None:
     """variants/jumper_round_head.py: a motion whose head hit anything costs its distance + 1
     at generation 1 as at the last; one without a strike scores as packaged."""
