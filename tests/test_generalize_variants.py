@@ -226,39 +226,50 @@ def test_the_formula_hop_branches_as_its_docstring_says() -> None:
 
 def test_the_clock_hop_branches_as_its_docstring_says() -> None:
     """clock_hop.py's formulas, read as the portable controller reads them (sin among the
-    functions, `t` a terminal): push inside the clock's window while flat and ahead, at the
-    clipped amplitude; retract outside it or while pitched; back to 0 off to the side and on
-    arrival; the bearing turns only while flat."""
+    functions, `t` a terminal): push over the first `share` of each cycle while flat and
+    ahead (hand_hop's tests, band and max included), at the clipped amplitude; retract
+    outside that window or while not flat; back to 0 off to the side and on arrival; the
+    bearing turns only while flat."""
     import math
 
     import clock_hop
     import hand_hop
 
     run = hand_hop.built("round")
-    hop = hand_hop.Hop(flat=0.05)
-    bearing_text, knee_text = clock_hop.formulas(hop, 0.3)
     names = set(controller.terminals(run.character))
     functions = {"add", "sub", "mul", "ifneg", "sin"}
-    knee = controller.parse_expression(knee_text, functions, names)
-    bearing = controller.parse_expression(bearing_text, functions, names)
 
-    def at(f, x: float, y: float, z: float, k1: float = 0.0, t: float = 0.0) -> float:
+    def parsed(flat: float):
+        hop = hand_hop.Hop(flat=flat)
+        return [controller.parse_expression(f, functions, names)
+                for f in clock_hop.formulas(hop, 0.3)]
+
+    bearing, knee = parsed(0.05)
+    narrow = parsed(0.03)[1]
+
+    def at(f, x: float, y: float, z: float = -0.07, k1: float = 0.0, t: float = 0.09
+           ) -> float:
         return f({**dict.fromkeys(names, 0.0), "target[0]": x, "target[1]": y,
                   "target[2]": z, "k1": k1, "t": t})
 
-    push, rest = hop.cycle / 4, 3 * hop.cycle / 4  # sin(W t) = 1 and -1
-    assert at(knee, 1.0, 0.0, -0.07, t=push) == 11.5  # 6 + 1 / 0.045 clipped
-    assert math.isclose(at(knee, 0.1, 0.0, -0.07, t=push), 6 + 0.1 / 0.045)
-    assert at(knee, 0.05, 0.0, -0.07, t=push) == 7.5  # clipped from below
-    assert at(knee, 1.0, 0.0, -0.07, t=rest) == -11.5  # outside the window: retract
-    assert at(knee, 1.0, 0.0, 0.0, t=push) == -11.5  # pitched (7 cm up): retract
-    assert at(knee, 1.0, 0.3, -0.07, k1=0.2, t=push) == -5.0 * 0.2  # off to the side
-    assert at(knee, 0.02, 0.0, -0.07, k1=0.2, t=push) == -5.0 * 0.2  # arrived: stand
-    assert at(bearing, 1.0, 0.3, -0.07) == 10.0 * 0.3  # flat: the pinned turn law
-    assert at(bearing, -1.0, 0.3, -0.07) == 6.0  # behind: turn
-    assert at(bearing, 1.0, 0.3, 0.0) == 0.0  # pitched: hold
-    content = clock_hop.clock_content(run, hop, 0.3)
-    assert [g["expression"] for g in content["genes"][:2]] == [bearing_text, knee_text]
+    assert at(knee, 1.0, 0.0) == 11.5  # 6 + 1 / 0.045 clipped
+    assert math.isclose(at(knee, 0.1, 0.0), 6 + 0.1 / 0.045)
+    assert at(knee, 0.05, 0.0) == 7.5  # clipped from below
+    for t, inside in ((0.005, True), (0.175, True), (0.185, False), (0.595, False),
+                      (0.605, True)):  # the first 30 % of each 0.6 s cycle
+        assert at(knee, 1.0, 0.0, t=t) == (11.5 if inside else -11.5), t
+    assert at(knee, 1.0, 0.0, z=-0.03) == 11.5  # 4 cm up: flat within a 5 cm band
+    assert at(narrow, 1.0, 0.0, z=-0.03) == -11.5  # ... not within 3 cm: retract
+    assert at(knee, 1.0, 0.045) == 11.5  # ahead: sideways under 5 % of 1 m
+    assert at(knee, 0.5, 0.035) == 11.5  # ... or under 4 cm
+    assert at(knee, 0.5, 0.045, k1=0.2) == -5.0 * 0.2  # off to the side: back to 0
+    assert at(knee, 0.02, 0.0, k1=0.2) == -5.0 * 0.2  # arrived: stand
+    assert at(bearing, 1.0, 0.3) == 10.0 * 0.3  # flat: the pinned turn law
+    assert at(bearing, -1.0, 0.3) == 6.0  # behind: turn
+    assert at(bearing, 1.0, 0.3, z=0.0) == 0.0  # pitched: hold
+    content = clock_hop.clock_content(run, hand_hop.Hop(flat=0.05), 0.3)
+    assert [(g["actuator"], g["expression"]) for g in content["genes"][:2]] == list(
+        zip(("k0", "k1"), clock_hop.formulas(hand_hop.Hop(flat=0.05), 0.3), strict=True))
     controller.PortableController(content, mujoco.MjModel.from_xml_string(run.character.xml))
 
 
