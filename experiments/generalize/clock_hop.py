@@ -36,13 +36,12 @@ from __future__ import annotations
 
 import argparse
 import math
-from collections import Counter
 from typing import Any
 
 import mujoco
 import numpy as np
-from failures import failed_checks, line
-from formula_hop import content
+from failures import line
+from formula_hop import cells, content
 from hand_hop import RESTING_HEIGHT, Hop, built, points
 from one_target import judged
 from transfer_probe import LAW_TEXT
@@ -106,12 +105,8 @@ def row(run: runner.Run, which: str, cycle: float, share: float, flat: float,
         verbose: bool = False) -> str:
     where = points(run, which)
     results = judge_all(run, Hop(cycle=cycle, flat=flat), share, where, verbose)
-    d = np.array([m["distance"] for _, m in results])
-    failing = Counter(x for _, m in results for x in failed_checks(m))
-    return (f"| {which} ({len(where)}) | {cycle} s, {share}, {100 * flat:g} cm | "
-            f"{sum(ok for ok, _ in results)} | {int(np.sum(d <= 0.05))} | "
-            f"{100 * np.median(d):.1f} % | {sum(m['tilt'] > 20 for _, m in results)} | "
-            + (", ".join(f"{n} {k}" for n, k in failing.most_common()) or "none") + " |")
+    return f"| {which} ({len(where)}) | {cycle} s, {share}, {100 * flat:g} cm | " + cells(
+        results, 1)
 
 
 def main() -> None:

@@ -77,11 +77,16 @@ def row(run: runner.Run, p: dict[str, float], where: np.ndarray) -> str:
                       lambda m: controller.PortableController(c, m).control, point,
                       round(c["duration"] / c["timestep"]), c["frame_every"],
                       c["control_interval"]) for point in where]
+    return f"| {', '.join(f'{v:.3g}' for v in p.values())} | " + cells(results, 0)
+
+
+def cells(results: list[tuple[bool, dict[str, float]]], decimals: int) -> str:
+    """A row's last five cells: animator-grade, within 5 %, median distance, fallen, and
+    the checks failed with their counts."""
     d = np.array([m["distance"] for _, m in results])
     failing = Counter(x for _, m in results for x in failed_checks(m))
-    return (f"| {', '.join(f'{v:.3g}' for v in p.values())} | "
-            f"{sum(ok for ok, _ in results)} | {int(np.sum(d <= 0.05))} | "
-            f"{100 * np.median(d):.0f} % | {sum(m['tilt'] > 20 for _, m in results)} | "
+    return (f"{sum(ok for ok, _ in results)} | {int(np.sum(d <= 0.05))} | "
+            f"{100 * np.median(d):.{decimals}f} % | {sum(m['tilt'] > 20 for _, m in results)} | "
             + (", ".join(f"{n} {k}" for n, k in failing.most_common()) or "none") + " |")
 
 
