@@ -127,8 +127,8 @@ def main() -> None:
             print(row(run, "training", *setting), flush=True)
         return
     if a.verbose:
-        hop = Hop(cycle=a.cycle, flat=a.flat)
-        print("bearing = " + formulas(hop, a.share)[0] + "\nknee = " + formulas(hop, a.share)[1])
+        bearing, knee = formulas(Hop(cycle=a.cycle, flat=a.flat), a.share)
+        print(f"bearing = {bearing}\nknee = {knee}")
     print(row(run, a.targets, a.cycle, a.share, a.flat, a.verbose))
 
 
