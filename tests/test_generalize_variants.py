@@ -197,6 +197,35 @@ def test_a_pinned_run_with_a_gain_outside_the_constant_range_loads(tmp_path: Pat
     assert text == "ifneg(target[0] + 0.25, 6.0, target[1] * 10.0)"
 
 
+def test_a_pinned_run_cut_short_goes_on_exactly(tmp_path: Path) -> None:
+    """pinned_bearing.run_one started again on a run stopped after its first generation
+    carries it on from the checkpoint to the very run an uncut one evolves."""
+
+    class Cut(Exception):
+        pass
+
+    def cut(line: dict) -> None:
+        if line["generation"] == 1:
+            raise Cut
+
+    config = cfg.replace(cfg.RunConfig(), targets=2, gep_population_size=6, generations=3,
+                         duration=0.2, seed=3)
+    whole = pinned_bearing.run_one(config, str(tmp_path / "whole"), 10.0, "turn")
+    with pytest.raises(Cut):
+        pinned_bearing.run_one(config, str(tmp_path / "cut"), 10.0, "turn", hooks=(cut,))
+    folder = tmp_path / "cut" / "runs" / whole["key"]
+    assert (folder / "checkpoint").exists() and not (folder / "best.json").exists()
+    again = pinned_bearing.run_one(config, str(tmp_path / "cut"), 10.0, "turn")
+    assert len(again["generations"]["best"]) == 3
+    # not "simulated": the evaluation cache begins empty on resume, so it simulates more
+    for field in ("final", "generations", "best_measures"):
+        if field == "generations":
+            again[field].pop("cpu_s"), whole[field].pop("cpu_s")
+        assert again[field] == whole[field], field
+    same = tmp_path / "whole" / "runs" / whole["key"] / "best.json"
+    assert (folder / "best.json").read_bytes() == same.read_bytes()
+
+
 def test_the_formula_hop_branches_as_its_docstring_says() -> None:
     """formula_hop.py's knee formula, read as the portable controller reads it (the four
     functions only): push when flat, ahead and the knee near 0; knee back toward 0 first;

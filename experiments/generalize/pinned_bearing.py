@@ -19,8 +19,9 @@ held-out targets as every row is (generalize.verdict).
         [--gain 2] [--law turn] [--population 200] [--workers 2] [--report]
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
-verdicts in heldout/pinned+GAIN-KEY.json. A run cut short starts again from nothing (the
-pin lives in this script's engine, which `emot resume` does not know). emot itself now
+verdicts in heldout/pinned+GAIN-KEY.json. A run cut short goes on from its last
+checkpoint when the sweep is started again (the pin lives in this script's engine, which
+`emot resume` does not know, so the script resumes it itself). emot itself now
 holds genes (`emot evolve --fix 'k0=...'`, RunConfig.fixed: the whole gene written, exact
 resume, constants within the run's range); this script keeps its own pin, which writes the
 law's ORF only and allows a gain of 10, so that its runs stay the runs RESULTS.md reports.
@@ -39,6 +40,7 @@ from typing import Any
 import generalize as driver  # this folder's driver: its runs and their flags
 import numpy as np
 
+from emot.errors import EmotError
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.genome import Population
 from emot.run import checkpoint, generalize, runner, sweep, trust
@@ -115,16 +117,34 @@ def name(config: cfg.RunConfig, gain: float, law: str = "proportional") -> str:
     return f"pinned{'' if law == 'proportional' else '-' + law}{gain:+g}-{sweep.key(config)}"
 
 
-def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportional"
-            ) -> dict[str, Any]:
-    """Evolve one run with the pinned bearing (from nothing) and return its summary."""
+def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportional",
+            hooks: tuple[runner.Hook, ...] = ()) -> dict:
+    """Evolve one run with the pinned bearing and return its summary. A run a sweep cut
+    short goes on from its last checkpoint, as if never stopped (sweep.run_one does so for
+    emot's own runs; `emot resume` does not know the pin)."""
     folder = Path(root) / "runs" / name(config, gain, law)
-    if folder.exists():
-        shutil.rmtree(folder)  # cut short before: the pin cannot resume through emot
-    run = runner.build(folder, config)
-    run.engine = PinnedEngine(run.engine, gain, law)
+    if folder.exists() and runner.is_locked(folder):  # never touch a run another process writes
+        raise EmotError(f"{folder} is being run by another process (the same sweep started "
+                        "twice?); wait for it to end")
     if config.task not in PACKAGED:
         trust.remember(Path(config.task))  # as evolve() does: the user chose to run this file
+    if (folder / "best.json").exists():
+        result = runner.load_run(folder)
+    else:
+        result = (_continued(folder, config, gain, law, hooks)
+                  or _begun(folder, config, gain, law, hooks))
+    # the key the run began under (the folder's name): a key depends on the task's code,
+    # which an edit during a long sweep would change under a key computed again here
+    return {**sweep.summarize(config, result), "key": folder.name, "gain": gain, "law": law}
+
+
+def _begun(folder: Path, config: cfg.RunConfig, gain: float, law: str,
+           hooks: tuple[runner.Hook, ...]) -> runner.RunResult:
+    """The run evolved from nothing in a fresh `folder`."""
+    if folder.exists():
+        shutil.rmtree(folder)  # cut short before its first checkpoint
+    run = runner.build(folder, config)
+    run.engine = PinnedEngine(run.engine, gain, law)
     lock = runner.prepare_folder(folder, force=False)
     try:
         (folder / "config.toml").write_text(cfg.dumps(config))
@@ -133,12 +153,29 @@ def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportio
         rng = np.random.default_rng(config.seed)
         state = run.engine.init(rng)
         run.files = checkpoint.digests(folder)
-        result = runner._loop(run, state, rng, ())  # evolve()'s loop, with this engine
+        return runner._loop(run, state, rng, hooks)  # evolve()'s loop, with this engine
     finally:
         lock.release()
-    # the key the run began under (the folder's name): a key depends on the task's code,
-    # which an edit during a long sweep would change under a key computed again here
-    return {**sweep.summarize(config, result), "key": folder.name, "gain": gain, "law": law}
+
+
+def _continued(folder: Path, config: cfg.RunConfig, gain: float, law: str,
+               hooks: tuple[runner.Hook, ...]) -> runner.RunResult | None:
+    """The run carried on from its checkpoint (runner.resume's steps, with the pin and
+    without its range check, which a gain of 10 fails); None where there is no complete
+    checkpoint (never begun, or cut short before its first generation ended)."""
+    try:
+        ck = checkpoint.read(folder / "checkpoint")
+    except EmotError:
+        return None
+    run = runner.build(folder, config, (folder / "model.xml").read_text())
+    run.engine = PinnedEngine(run.engine, gain, law)
+    checkpoint.check_unchanged(folder, ck)
+    run.files = ck.files
+    with runner.FolderLock(folder):
+        runner._restore_log(folder, ck)
+        rng = np.random.default_rng()
+        rng.bit_generator.state = ck.rng_state
+        return runner._loop(run, ck.state, rng, hooks, ck.keeper)
 
 
 def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
