@@ -33,7 +33,9 @@ import argparse
 import dataclasses
 import json
 import shutil
+from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor
+from contextlib import ExitStack
 from pathlib import Path
 from typing import Any
 
@@ -179,18 +181,22 @@ def _continued(folder: Path, config: cfg.RunConfig, gain: float, law: str,
 
 
 def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
-              ) -> list[dict | None]:
+              ) -> Iterator[dict | None]:
+    """Each config's summary in turn, as soon as its run ends (the runs not cached go on in
+    the pool meanwhile); None for one neither cached nor run (--report)."""
     paths = [root / "results" / f"{name(c, a.gain, a.law)}.json" for c in configs]
-    todo = [c for c, p in zip(configs, paths, strict=True) if not p.exists()]
-    if todo and not a.report:
-        threads = max(1, 2 // max(1, a.workers))
-        with ProcessPoolExecutor(a.workers) as pool:
-            jobs = {pool.submit(run_one, cfg.replace(c, threads=threads), str(root), a.gain,
-                                a.law): c for c in todo}
-            for job, c in jobs.items():  # under the paths the sweep began with
-                path = paths[configs.index(c)]
-                path.write_text(json.dumps(job.result(), indent=1) + "\n")
-    return [json.loads(p.read_text()) if p.exists() else None for p in paths]
+    with ExitStack() as stack:
+        jobs = {}
+        todo = [i for i, path in enumerate(paths) if not path.exists()]
+        if todo and not a.report:
+            pool = stack.enter_context(ProcessPoolExecutor(a.workers))
+            threads = max(1, 2 // max(1, a.workers))
+            jobs = {i: pool.submit(run_one, cfg.replace(configs[i], threads=threads),
+                                   str(root), a.gain, a.law) for i in todo}
+        for i, path in enumerate(paths):  # under the paths the sweep began with
+            if i in jobs:
+                path.write_text(json.dumps(jobs[i].result(), indent=1) + "\n")
+            yield json.loads(path.read_text()) if path.exists() else None
 
 
 def main() -> None:
