@@ -2,7 +2,8 @@
 the cached verdicts (heldout/KEY.json; run generalize.py first).
 
 Left: held-out targets reached per run, by the old notion (within 10 %) and animator-grade.
-The last row is pinned_bearing.py's on the round base (its bearing pinned, gain 10).
+The last two rows are pinned_bearing.py's on the round base (its bearing pinned, gain 10),
+the packaged prices and the head strike priced from the first generation.
 Right: where each run's controller ends — its median held-out distance against the median
 fastest joint over the last second — with the animator-grade corner shaded: a run there
 arrives and stands still; steering runs sit top left (they arrive and keep moving), runs
@@ -25,12 +26,14 @@ import pinned_bearing
 HERE = Path(__file__).resolve().parent
 # as pinned_bearing.py was given it, from the repository's root: a run's key holds the text
 ROUND = "experiments/generalize/variants/jumper_round.py"
+HEAD = "experiments/generalize/variants/jumper_round_head.py"
 ROWS = (("--sizes", "0"), ("--sizes", "4"), ("--sizes", "4", "--population", "200"),
         ("--sizes", "8"), ("--sizes", "16"),
         # pinned_bearing.py's row: the bearing pinned (turn, gain 10) on the round base
-        ("--sizes", "4", "--population", "200", "--task", ROUND))
-PINNED = {ROWS[-1]: (10.0, "turn")}
-COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e")
+        ("--sizes", "4", "--population", "200", "--task", ROUND),
+        ("--sizes", "4", "--population", "200", "--task", HEAD))
+PINNED = {ROWS[-2]: (10.0, "turn"), ROWS[-1]: (10.0, "turn")}
+COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b")
 
 
 def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
@@ -50,12 +53,12 @@ def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
     if a.population:
         label += f", pop. {a.population}"
     if flags in PINNED:
-        label += ",\npinned, round"
+        label += ",\npinned,\nround" + (",\nhead priced" if HEAD in flags else "")
     return label, [h for h in found if h is not None]
 
 
 def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
-    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(13.5, 4.4))
     rng = np.random.default_rng(0)  # horizontal jitter only, so equal dots stay apart
     for x, ((label, hs), colour) in enumerate(zip(rows, COLOURS, strict=True)):
         jitter = rng.uniform(-0.12, 0.12, len(hs))
@@ -69,7 +72,7 @@ def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
                       label=f"{label} ({len(hs)} runs)")
     left.axhline(16, color="black", ls=":", lw=1)
     left.text(len(rows) - 0.5, 16.3, "goal: 16 of 20", ha="right", fontsize=8)
-    left.set_xticks(range(len(rows)), [r[0] for r in rows], fontsize=8)
+    left.set_xticks(range(len(rows)), [r[0] for r in rows], fontsize=7)
     left.set_xlabel("training targets")
     left.set_ylabel("held-out targets reached (of 20)")
     left.set_ylim(-1, 21)
@@ -81,7 +84,7 @@ def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
     right.set_ylim(1e-4, 30)
     right.set_xlabel("median held-out distance (% of the start distance)")
     right.set_ylabel("median fastest joint, last second (rad/s)")
-    right.legend(fontsize=7, loc="center", bbox_to_anchor=(0.45, 0.62))
+    right.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # outside: no dot hidden
     right.set_title("where the controllers end: steering runs keep moving", fontsize=9)
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
