@@ -11,8 +11,10 @@ the ramp 1.763 - t ("ramp"), clipped to its motor's +-12 rad/s. This probe runs 
 controller (plain MuJoCo, as gate_probe.py does) and, at every control step, checks that the
 knee's command is the branch that X picks (it stops if not: the transcription must be the
 formula), and reports per target: the verdict, where the target lies in the bearing's frame
-at the end (target[0] < 0: passed), the share of the last second in the servo branch, the
-knee's angle at the end (its limit is +-0.7 rad).
+at the end (target[0] < 0: passed), the share of the last second in the servo branch and
+the part of it picked while the base falls (base_vel_b[2] < 0, the first test of X), the
+knee's angle at the end (its limit is +-0.7 rad), the servo's set angle at the end, and the
+share of the whole motion in the servo branch.
 
     .venv/bin/python experiments/generalize/knee_reading.py [--run KEY]
 """
@@ -46,7 +48,7 @@ def trace(folder: Path, content: dict, point: np.ndarray) -> dict[str, float]:
     knee = model.actuator("k1").id
     steps = round(content["duration"] / content["timestep"]) // content["control_interval"]
     last = steps - round(1.0 / (content["timestep"] * content["control_interval"]))
-    servo = 0
+    servo = falling = servo_all = 0
     for step in range(steps):
         brain.control(data)
         s = {n: f() for n, f in read.items()}
@@ -57,13 +59,17 @@ def trace(folder: Path, content: dict, point: np.ndarray) -> dict[str, float]:
         if abs(data.ctrl[knee] - expected) > 1e-9:
             raise SystemExit(f"the transcribed knee is not the formula at t={data.time:.3f}")
         servo += step >= last and x < 0
+        servo_all += x < 0
+        falling += step >= last and x < 0 and s["base_vel_b[2]"] < 0  # X read while falling
         for _ in range(content["control_interval"]):
             mujoco.mj_step(model, data)
             mujoco.mj_forward(model, data)
     brain.control(data)  # the terminals at the end
-    return {"target0": float(data.sensordata[brain.addresses["target[0]"]]),
-            "servo_last_s": servo / (steps - last),
-            "knee": float(data.sensordata[brain.addresses["k1"]])}
+    s = {n: f() for n, f in read.items()}
+    return {"target0": s["target[0]"], "servo_last_s": servo / (steps - last),
+            "falling_last_s": falling / (steps - last), "servo_all": servo_all / steps,
+            "knee": s["k1"],
+            "set_angle": 1.763254946741493 - s["k2"] - s["target[2]"]}
 
 
 def main() -> None:
@@ -76,14 +82,16 @@ def main() -> None:
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
     print("| held-out target | animator-grade | distance | fastest joint, last s | "
-          "target[0] at the end | servo share, last s | knee at the end |")
-    print("|---|---|---|---|---|---|---|")
+          "target[0] at the end | servo share, last s | of it, picked while falling | "
+          "knee at the end | servo's set angle at the end | servo share, whole motion |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for point in points:
         m = judge(run, folder, content, point)
         k = trace(folder, content, point)
         print(f"| ({point[0]:.2f}, {point[1]:.2f}) | {m['success']} | "
               f"{100 * m['measures']['distance']:.1f} % | {m['measures']['still']:.2g} rad/s | "
-              f"{k['target0']:+.2f} m | {k['servo_last_s']:.2f} | {k['knee']:+.2f} rad |",
+              f"{k['target0']:+.2f} m | {k['servo_last_s']:.2f} | {k['falling_last_s']:.2f} | "
+              f"{k['knee']:+.2f} rad | {k['set_angle']:+.2f} rad | {k['servo_all']:.2f} |",
               flush=True)
 
 
