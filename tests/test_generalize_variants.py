@@ -319,3 +319,37 @@ def test_the_head_priced_variant_charges_a_strike_a_whole_target_at_every_phase(
         c = Context(generation, 50)
         ours, packaged = jumper_round_head.score(m, c), jumper.score(m, c)
         assert ours[0] == pytest.approx(1.3) and ours[1] == packaged[1]
+
+
+def test_the_round_distance_sense_adds_no_force_and_scores_as_the_head_price() -> None:
+    """jumper_round_distance.xml moves as jumper_round.xml, bit for bit, its `distance` is the
+    distance from the base's underside to the target marker, and
+    variants/jumper_round_head_distance.py scores as jumper_round_head.py."""
+    round_ = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_round.xml"))
+    variant = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_round_distance.xml"))
+    controls = np.random.default_rng(4).uniform(-12, 12, (400, round_.nu))
+    for target in ((1.6, 0.0, 0.005), (-1.0, 1.2, 0.005)):
+        a, _ = _steps(round_, target, controls)
+        b, data = _steps(variant, target, controls)
+        assert np.array_equal(a, b)
+        mujoco.mj_forward(variant, data)
+        gap = data.site_xpos[variant.site("base_bottom").id] - np.array(target)
+        assert np.isclose(data.sensor("distance").data[0], np.linalg.norm(gap), atol=1e-12)
+        assert data.sensor("distance").data[0] > 0.5  # the lamp did not end on the target
+
+    sys.path.insert(0, str(HERE / "variants"))
+    import jumper_round_head
+    import jumper_round_head_distance
+
+    from emot.tasks.base import Context
+
+    m = {"distance": np.array([0.3, 0.3]), "head_hits": np.array([2.0, 0.0]),
+         "timing": np.array([0.1, 0.1]), "angle_sum": np.array([0.2, 0.2]),
+         "still": np.array([3.0, 3.0]), "root_speed": np.array([0.1, 0.1]),
+         "chatter": np.array([1.5, 1.5]), "penetration": np.array([0.008, 0.008])}
+    for generation in (1, 25, 50):
+        c = Context(generation, 50)
+        assert np.array_equal(jumper_round_head_distance.score(m, c),
+                              jumper_round_head.score(m, c))
+    assert jumper_round_head_distance.SENSES[-1] == "distance"
+    assert jumper_round_head_distance.SENSES[:-1] == jumper_round_head.SENSES
