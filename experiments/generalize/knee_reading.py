@@ -34,6 +34,7 @@ from emot.run import targets
 
 HERE = Path(__file__).resolve().parent
 SEED_101 = "pinned-turn+10-2d98ffcade2e0311"
+SET = 1.763254946741493  # the knee formula's constant (printed 1.763 above)
 
 
 def trace(folder: Path, content: dict, point: np.ndarray) -> dict[str, float]:
@@ -55,7 +56,7 @@ def trace(folder: Path, content: dict, point: np.ndarray) -> dict[str, float]:
         x = ((s["base_vel_b[2]"] if s["k2"] < 0 else s["base_vel_b[1]"])
               if s["base_vel_b[2]"] < 0 else s["target[0]"] * s["k1"])
         branch = s["k2"] + s["k1"] + s["target[2]"] if x < 0 else data.time
-        expected = np.clip(1.763254946741493 - branch, -12.0, 12.0)
+        expected = np.clip(SET - branch, -12.0, 12.0)
         if abs(data.ctrl[knee] - expected) > 1e-9:
             raise SystemExit(f"the transcribed knee is not the formula at t={data.time:.3f}")
         servo += step >= last and x < 0
@@ -69,7 +70,7 @@ def trace(folder: Path, content: dict, point: np.ndarray) -> dict[str, float]:
     return {"target0": s["target[0]"], "servo_last_s": servo / (steps - last),
             "falling_last_s": falling / (steps - last), "servo_all": servo_all / steps,
             "knee": s["k1"],
-            "set_angle": 1.763254946741493 - s["k2"] - s["target[2]"]}
+            "set_angle": SET - s["k2"] - s["target[2]"]}
 
 
 def main() -> None:
