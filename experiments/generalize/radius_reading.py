@@ -9,18 +9,18 @@ sense, vz = base_vel_b[2]) are
     k2 = vz / d
     k3 = -d / 0.901
 
-The head (k3) turns to its limit, -1.2 rad, within the first second and stays there. While
+The head (k3) turns to its limit, -1.2 rad, within the first 1.5 s, and stays there (its
+command is never positive). While
 the elbow (k2) is above -1.2 - d, a knee bent forward (k1 > 0, the base not falling) is sent
 back, and the lamp hops. The elbow is driven by the base's vertical velocity over the
 distance, harder the nearer the target; pressed to its own limit, -1.3 rad, it leaves the
 knee's command (k3 - k2 - d) / k1 = (0.1 - d) / k1: positive once d < 0.1 m, so the knee is
 pressed forward into its limit, +0.7 rad, whatever vz (the falling branch, 1.969, presses it
-there too), and nothing moves again. A little beyond 0.1 m the command is small and
-negative (-0.14 rad/s at 0.2 m), about the band a velocity motor's gears hold still (kv 10,
-frictionloss 1 N m: 0.1 rad/s), so the latch holds there too. The stop's radius, about
-0.1 m, is the elbow's limit less the head's: it holds on every side of the target, but it
-is wider than 5 % of a target nearer than 2 m, and the lamp latches at the first landing
-inside it.
+there too), and nothing moves again. Beyond 0.1 m the command is small and negative
+(-0.14 rad/s at 0.2 m, outside the 0.1 rad/s the gears' friction holds against), yet the
+latch is seen to hold there too (this probe's table). The stop's radius, 1.3 - 1.2 = 0.1,
+is the difference of the elbow's and the head's limits: it holds on every side of the
+target, but it is wider than 5 % of a target nearer than 2 m.
 
 This probe runs the portable controller (plain MuJoCo, the run's own measures and success,
 one simulation per target) and at every control step checks that the three leg commands are
