@@ -302,6 +302,13 @@ def test_the_clock_hop_branches_as_its_docstring_says() -> None:
     controller.PortableController(content, mujoco.MjModel.from_xml_string(run.character.xml))
 
 
+# two motions alike but that the first one's head hit something (the head-priced variants)
+STRUCK_AND_NOT = {"distance": np.array([0.3, 0.3]), "head_hits": np.array([2.0, 0.0]),
+                  "timing": np.array([0.1, 0.1]), "angle_sum": np.array([0.2, 0.2]),
+                  "still": np.array([3.0, 3.0]), "root_speed": np.array([0.1, 0.1]),
+                  "chatter": np.array([1.5, 1.5]), "penetration": np.array([0.008, 0.008])}
+
+
 def test_the_head_priced_variant_charges_a_strike_a_whole_target_at_every_phase() -> None:
     """variants/jumper_round_head.py: a motion whose head hit anything costs its distance + 1
     at generation 1 as at the last; one without a strike scores as packaged."""
@@ -311,10 +318,7 @@ def test_the_head_priced_variant_charges_a_strike_a_whole_target_at_every_phase(
     from emot.tasks import jumper
     from emot.tasks.base import Context
 
-    m = {"distance": np.array([0.3, 0.3]), "head_hits": np.array([2.0, 0.0]),
-         "timing": np.array([0.1, 0.1]), "angle_sum": np.array([0.2, 0.2]),
-         "still": np.array([3.0, 3.0]), "root_speed": np.array([0.1, 0.1]),
-         "chatter": np.array([1.5, 1.5]), "penetration": np.array([0.008, 0.008])}
+    m = STRUCK_AND_NOT
     for generation in (1, 25, 50):
         c = Context(generation, 50)
         ours, packaged = jumper_round_head.score(m, c), jumper.score(m, c)
@@ -343,10 +347,7 @@ def test_the_round_distance_sense_adds_no_force_and_scores_as_the_head_price() -
 
     from emot.tasks.base import Context
 
-    m = {"distance": np.array([0.3, 0.3]), "head_hits": np.array([2.0, 0.0]),
-         "timing": np.array([0.1, 0.1]), "angle_sum": np.array([0.2, 0.2]),
-         "still": np.array([3.0, 3.0]), "root_speed": np.array([0.1, 0.1]),
-         "chatter": np.array([1.5, 1.5]), "penetration": np.array([0.008, 0.008])}
+    m = STRUCK_AND_NOT
     for generation in (1, 25, 50):
         c = Context(generation, 50)
         assert np.array_equal(jumper_round_head_distance.score(m, c),
