@@ -39,11 +39,17 @@ def _steps(model: mujoco.MjModel, target: tuple[float, float, float], controls: 
 def test_the_distance_sense_adds_no_force_and_is_the_distance() -> None:
     """jumper_distance.xml moves as the packaged Jumper, bit for bit, and its `distance`
     sensor is the distance from the base's underside to the target marker."""
-    packaged = mujoco.MjModel.from_xml_path(str(PACKAGED))
-    variant = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_distance.xml"))
-    controls = np.random.default_rng(3).uniform(-12, 12, (400, packaged.nu))
+    _distance_sense_is_force_free(PACKAGED, HERE / "variants" / "jumper_distance.xml", seed=3)
+
+
+def _distance_sense_is_force_free(reference: Path, variant_path: Path, seed: int) -> None:
+    """`variant_path` moves as `reference`, bit for bit, under random commands at two targets,
+    and its `distance` sensor is the distance from its site base_bottom to the target."""
+    base = mujoco.MjModel.from_xml_path(str(reference))
+    variant = mujoco.MjModel.from_xml_path(str(variant_path))
+    controls = np.random.default_rng(seed).uniform(-12, 12, (400, base.nu))
     for target in ((1.6, 0.0, 0.005), (-1.0, 1.2, 0.005)):
-        a, _ = _steps(packaged, target, controls)
+        a, _ = _steps(base, target, controls)
         b, data = _steps(variant, target, controls)
         assert np.array_equal(a, b)
         mujoco.mj_forward(variant, data)
@@ -329,17 +335,8 @@ def test_the_round_distance_sense_adds_no_force_and_scores_as_the_head_price() -
     """jumper_round_distance.xml moves as jumper_round.xml, bit for bit, its `distance` is the
     distance from the base's underside to the target marker, and
     variants/jumper_round_head_distance.py scores as jumper_round_head.py."""
-    round_ = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_round.xml"))
-    variant = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_round_distance.xml"))
-    controls = np.random.default_rng(4).uniform(-12, 12, (400, round_.nu))
-    for target in ((1.6, 0.0, 0.005), (-1.0, 1.2, 0.005)):
-        a, _ = _steps(round_, target, controls)
-        b, data = _steps(variant, target, controls)
-        assert np.array_equal(a, b)
-        mujoco.mj_forward(variant, data)
-        gap = data.site_xpos[variant.site("base_bottom").id] - np.array(target)
-        assert np.isclose(data.sensor("distance").data[0], np.linalg.norm(gap), atol=1e-12)
-        assert data.sensor("distance").data[0] > 0.5  # the lamp did not end on the target
+    _distance_sense_is_force_free(HERE / "variants" / "jumper_round.xml",
+                                  HERE / "variants" / "jumper_round_distance.xml", seed=4)
 
     sys.path.insert(0, str(HERE / "variants"))
     import jumper_round_head
