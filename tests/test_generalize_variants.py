@@ -351,3 +351,39 @@ def test_the_round_distance_sense_adds_no_force_and_scores_as_the_head_price() -
                               jumper_round_head.score(m, c))
     assert jumper_round_head_distance.SENSES[-1] == "distance"
     assert jumper_round_head_distance.SENSES[:-1] == jumper_round_head.SENSES
+
+
+def test_the_start_distance_sense_adds_no_force_and_is_the_start_distance() -> None:
+    """jumper_round_start_distance.xml moves as jumper_round.xml, bit for bit, its `distance`
+    is jumper_round_distance.xml's, its `start_distance` is the target's distance from where
+    the base's underside starts, at the start as at the end, and
+    variants/jumper_round_head_start_distance.py scores as jumper_round_head.py."""
+    variant_path = HERE / "variants" / "jumper_round_start_distance.xml"
+    _distance_sense_is_force_free(HERE / "variants" / "jumper_round.xml", variant_path, seed=5)
+    variant = mujoco.MjModel.from_xml_path(str(variant_path))
+    controls = np.random.default_rng(6).uniform(-12, 12, (400, variant.nu))
+    for target in ((1.6, 0.0, 0.005), (-1.0, 1.2, 0.005)):
+        start = mujoco.MjData(variant)
+        variant.site_pos[variant.site("target").id] = target
+        mujoco.mj_forward(variant, start)
+        underside = start.site_xpos[variant.site("base_bottom").id]
+        expected = np.linalg.norm(underside - np.array(target))
+        assert np.isclose(start.sensor("start_distance").data[0], expected, atol=1e-12)
+        _, end = _steps(variant, target, controls)
+        mujoco.mj_forward(variant, end)
+        assert end.sensor("start_distance").data[0] == start.sensor("start_distance").data[0]
+        moved = end.site_xpos[variant.site("base_bottom").id] - underside
+        assert np.linalg.norm(moved) > 1e-3  # the lamp moved, its start distance did not
+
+    sys.path.insert(0, str(HERE / "variants"))
+    import jumper_round_head
+    import jumper_round_head_distance
+    import jumper_round_head_start_distance as ours
+
+    from emot.tasks.base import Context
+
+    for generation in (1, 25, 50):
+        c = Context(generation, 50)
+        assert np.array_equal(ours.score(STRUCK_AND_NOT, c),
+                              jumper_round_head.score(STRUCK_AND_NOT, c))
+    assert (*jumper_round_head_distance.SENSES, "start_distance") == ours.SENSES
