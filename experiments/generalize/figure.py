@@ -2,8 +2,9 @@
 the cached verdicts (heldout/KEY.json; run generalize.py first).
 
 Left: held-out targets reached per run, by the old notion (within 10 %) and animator-grade.
-The last two rows are pinned_bearing.py's on the round base (its bearing pinned, gain 10),
-the packaged prices and the head strike priced from the first generation.
+The last three rows are pinned_bearing.py's on the round base (its bearing pinned, gain 10):
+the packaged prices, the head strike priced from the first generation, and that price with
+the distance to the target as a sense.
 Right: where each run's controller ends — its median held-out distance against the median
 fastest joint over the last second — with the animator-grade corner shaded: a run there
 arrives and stands still; steering runs sit top left (they arrive and keep moving), runs
@@ -27,13 +28,16 @@ HERE = Path(__file__).resolve().parent
 # as pinned_bearing.py was given it, from the repository's root: a run's key holds the text
 ROUND = "experiments/generalize/variants/jumper_round.py"
 HEAD = "experiments/generalize/variants/jumper_round_head.py"
+DISTANCE = "experiments/generalize/variants/jumper_round_head_distance.py"
 ROWS = (("--sizes", "0"), ("--sizes", "4"), ("--sizes", "4", "--population", "200"),
         ("--sizes", "8"), ("--sizes", "16"),
         # pinned_bearing.py's row: the bearing pinned (turn, gain 10) on the round base
         ("--sizes", "4", "--population", "200", "--task", ROUND),
-        ("--sizes", "4", "--population", "200", "--task", HEAD))
-PINNED = {ROWS[-2]: (10.0, "turn"), ROWS[-1]: (10.0, "turn")}
-COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b")
+        ("--sizes", "4", "--population", "200", "--task", HEAD),
+        ("--sizes", "4", "--population", "200", "--task", DISTANCE))
+PINNED = {row: (10.0, "turn") for row in ROWS[-3:]}
+COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b",
+           "#e377c2")
 
 
 def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
@@ -53,12 +57,14 @@ def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
     if a.population:
         label += f", pop. {a.population}"
     if flags in PINNED:
-        label += ",\npinned,\nround" + (",\nhead priced" if HEAD in flags else "")
+        label += "\npinned, round"
+        label += "\n+ head price" if HEAD in flags or DISTANCE in flags else ""
+        label += "\n+ distance" if DISTANCE in flags else ""
     return label, [h for h in found if h is not None]
 
 
 def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
-    fig, (left, right) = plt.subplots(1, 2, figsize=(13.5, 4.4))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(14.5, 4.6))
     rng = np.random.default_rng(0)  # horizontal jitter only, so equal dots stay apart
     for x, ((label, hs), colour) in enumerate(zip(rows, COLOURS, strict=True)):
         jitter = rng.uniform(-0.12, 0.12, len(hs))
@@ -72,7 +78,7 @@ def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
                       label=f"{label} ({len(hs)} runs)")
     left.axhline(16, color="black", ls=":", lw=1)
     left.text(len(rows) - 0.5, 16.3, "goal: 16 of 20", ha="right", fontsize=8)
-    left.set_xticks(range(len(rows)), [r[0] for r in rows], fontsize=7)
+    left.set_xticks(range(len(rows)), [r[0] for r in rows], fontsize=6.5)
     left.set_xlabel("training targets")
     left.set_ylabel("held-out targets reached (of 20)")
     left.set_ylim(-1, 21)
