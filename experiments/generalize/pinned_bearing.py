@@ -195,6 +195,7 @@ def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
                                    str(root), a.gain, a.law) for i in todo}
         for i, path in enumerate(paths):  # under the paths the sweep began with
             if i in jobs:
+                path.parent.mkdir(parents=True, exist_ok=True)  # a fresh --root has none
                 path.write_text(json.dumps(jobs[i].result(), indent=1) + "\n")
             yield json.loads(path.read_text()) if path.exists() else None
 
