@@ -387,3 +387,27 @@ def test_the_start_distance_sense_adds_no_force_and_is_the_start_distance() -> N
         assert np.array_equal(ours.score(STRUCK_AND_NOT, c),
                               jumper_round_head.score(STRUCK_AND_NOT, c))
     assert (*jumper_round_head_distance.SENSES, "start_distance") == ours.SENSES
+
+
+def test_side_reading_transcribes_seed_6s_legs_exactly() -> None:
+    """side_reading.py's formulas are the kept controller's (controllers/KEY.json), on random
+    senses on both sides of the target and of every test: what its reading rests on."""
+    import side_reading
+
+    content = controller.read(HERE / "controllers" / f"{side_reading.SEED_6}.json")
+    model = mujoco.MjModel.from_xml_path(str(HERE / "variants" / "jumper_round_distance.xml"))
+    brain = controller.PortableController(content, model)
+    legs = [model.actuator(n).id for n in ("k1", "k2", "k3")]
+    data = mujoco.MjData(model)
+    rng = np.random.default_rng(7)
+    branches = set()
+    for _ in range(2000):
+        data.sensordata[:] = rng.normal(0.0, 0.5, model.nsensordata)
+        data.sensordata[brain.addresses["distance"]] = rng.uniform(0.0, 2.0)
+        data.time = rng.uniform(0.0, 20.0)
+        brain.control(data)
+        s = {n: float(data.sensordata[a]) for n, a in brain.addresses.items()}
+        s["t"] = data.time
+        assert np.allclose(data.ctrl[legs], side_reading.expected(s), rtol=0, atol=1e-9)
+        branches.add(side_reading.behind(s))
+    assert branches == {True, False}

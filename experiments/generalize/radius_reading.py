@@ -64,10 +64,12 @@ def expected(s: dict[str, float]) -> np.ndarray:
     return np.clip([knee, div(vz, d), div(d, HEAD_DIVISOR)], [-12, -12, -6], [12, 12, 6])
 
 
-def recording(content: dict, rows: list[dict[str, float]]
+def recording(content: dict, rows: list[dict[str, float]],
+              transcribed: Callable[[dict[str, float]], np.ndarray] = expected
               ) -> Callable[[mujoco.MjModel], Callable[[mujoco.MjData], None]]:
     """A control that is the portable controller, checks the legs' commands against the
-    transcription and keeps each control step's senses in `rows`."""
+    transcription (of the senses, and the time as "t") and keeps each control step's senses
+    in `rows`."""
     def control(model: mujoco.MjModel) -> Callable[[mujoco.MjData], None]:
         brain = controller.PortableController(content, model)
         legs = [model.actuator(n).id for n in ("k1", "k2", "k3")]
@@ -75,7 +77,8 @@ def recording(content: dict, rows: list[dict[str, float]]
         def step(data: mujoco.MjData) -> None:
             brain.control(data)
             s = {n: float(data.sensordata[a]) for n, a in brain.addresses.items()}
-            if np.max(np.abs(data.ctrl[legs] - expected(s))) > 1e-9:
+            s["t"] = float(data.time)
+            if np.max(np.abs(data.ctrl[legs] - transcribed(s))) > 1e-9:
                 raise SystemExit(f"the transcribed legs are not the formulas at t={data.time:.3f}")
             rows.append({**s, "knee_back": float(data.ctrl[legs[0]] < 0)})
         return step
