@@ -11,16 +11,17 @@ base's velocity seen from the bearing, t the time, `div` protected) are
 
 and the bearing is pinned: it turns at 6 rad/s while the target lies more than 0.25 m behind
 (tx < -0.25), else points at 10 ty. The elbow and the head are driven only while the base
-moves (both are products with vx). The knee's test is the target's side: with the target
-behind (tx < 0) it reads d - vx - t, negative once t > d + vx (after the first two seconds,
-whatever the distance), and the knee's command is (k2 / tz) / d^2, positive (the elbow bent
+moves (both are products with vx). The knee's test is mostly the target's side: with the
+target behind (tx < 0) it reads d - vx - t, negative once t > d - vx (after the first two
+seconds, whatever the distance), and the knee's command is (k2 / tz) / d^2, positive (the elbow bent
 back, k2 < 0, the target below the bearing, tz < 0) and large near the target: clipped at
 +12 rad/s, it presses the knee into its +0.7 rad limit, the base stops and nothing moves
-again. With the target ahead (tx >= 0) the test is d - 2 vx, positive while the base is
-slow, and the command is k2 t / vz: its sign follows the base's vertical velocity, and the
-lamp hops on. So it stops where a hop carries it just past the target (less than 0.25 m,
-or the bearing turns it back), and hops on while the target stays ahead: the distance sets
-only the command's scale, not where it stops.
+again. With the target ahead (tx >= 0) the test is d - 2 vx, positive unless the base
+moves forward faster than d / 2, and the command is k2 t / vz (k2 t / k1 while the knee is
+bent back): its sign follows the base's vertical velocity, and the lamp hops on. So it
+stops where a hop carries it just past the target (less than 0.25 m, or the bearing turns
+it back), and hops on while the target stays ahead: the distance mostly sets the command's
+scale, not where it stops.
 
 This probe runs the portable controller (plain MuJoCo, the run's own measures and success,
 one simulation per target) and at every control step checks that the three leg commands
