@@ -35,7 +35,7 @@ times the knee was sent back (the hops' pushes) before.
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import mujoco
@@ -85,13 +85,41 @@ def recording(content: dict, rows: list[dict[str, float]],
     return control
 
 
-def latch(rows: list[dict[str, float]]) -> int | None:
-    """The first control step from which every leg joint stays at its limit, or None."""
-    at = np.array([r["k1"] >= LIMITS["k1"] and r["k2"] <= LIMITS["k2"]
-                   and r["k3"] <= LIMITS["k3"] for r in rows])
+def held_from(at: np.ndarray) -> int | None:
+    """The first control step from which `at` holds to the end, or None if it does not hold
+    at the end."""
     if not at[-1]:
         return None
     return int(len(at) - np.argmin(at[::-1])) if not at.all() else 0
+
+
+def latch(rows: list[dict[str, float]]) -> int | None:
+    """The first control step from which every leg joint stays at its limit, or None."""
+    return held_from(np.array([r["k1"] >= LIMITS["k1"] and r["k2"] <= LIMITS["k2"]
+                               and r["k3"] <= LIMITS["k3"] for r in rows]))
+
+
+def traced(folder: Path, transcribed: Callable[[dict[str, float]], np.ndarray]
+           ) -> Iterator[tuple[np.ndarray, bool, dict, list[dict[str, float]]]]:
+    """Each held-out target of the run in `folder`, simulated once with its portable
+    controller checked against `transcribed`: (the target, animator-grade, the measures,
+    every control step's senses)."""
+    content = controller.read(folder / "best.json")
+    run, _ = pinned_bearing.load(folder)
+    steps = round(content["duration"] / content["timestep"])
+    for point in targets.held_out(run.character.model, run.config.target_site,
+                                  run.config.target_radius):
+        rows: list[dict[str, float]] = []
+        model = mujoco.MjModel.from_xml_path(str(folder / "model.xml"))
+        ok, m = judged(run, model, recording(content, rows, transcribed), point, steps,
+                       int(content["frame_every"]), int(content["control_interval"]))
+        yield point, ok, m, rows
+
+
+def control_step(folder: Path) -> float:
+    """Seconds between two control steps of the run in `folder`."""
+    content = controller.read(folder / "best.json")
+    return content["timestep"] * content["control_interval"]
 
 
 def main() -> None:
@@ -99,19 +127,11 @@ def main() -> None:
     p.add_argument("--run", default=SEED_102, help="a run folder under runs/ whose legs are "
                    "these formulas")
     folder = HERE / "runs" / p.parse_args().run
-    content = controller.read(folder / "best.json")
-    run, _ = pinned_bearing.load(folder)
-    dt = content["timestep"] * content["control_interval"]
-    steps = round(content["duration"] / content["timestep"])
+    dt = control_step(folder)
     print("| held-out target | animator-grade | distance | latched at | sensed distance "
           "there | at the end | closest before | knee sent back before (control steps) |")
     print("|---|---|---|---|---|---|---|---|")
-    for point in targets.held_out(run.character.model, run.config.target_site,
-                                  run.config.target_radius):
-        rows: list[dict[str, float]] = []
-        model = mujoco.MjModel.from_xml_path(str(folder / "model.xml"))
-        ok, m = judged(run, model, recording(content, rows), point, steps,
-                       int(content["frame_every"]), int(content["control_interval"]))
+    for point, ok, m, rows in traced(folder, expected):
         i = latch(rows)
         before = rows[:i] if i is not None else rows
         print(f"| ({point[0]:.2f}, {point[1]:.2f}) | {ok} | {100 * m['distance']:.1f} % | "

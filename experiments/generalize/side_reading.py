@@ -41,14 +41,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-import mujoco
 import numpy as np
-import pinned_bearing
-from one_target import judged
-from radius_reading import div, recording
-
-from emot.export import controller
-from emot.run import targets
+from radius_reading import control_step, div, held_from, traced
 
 HERE = Path(__file__).resolve().parent
 SEED_6 = "pinned-turn+10-6235195705530cf1"
@@ -80,9 +74,7 @@ def latched_from(rows: list[dict[str, float]], knee: np.ndarray, last: int) -> i
     the whole of at least the last `last` control steps (a knee that merely touches its
     limit at the end is no latch)."""
     at = (np.array([r["k1"] for r in rows]) >= KNEE_LIMIT) & (knee >= 12.0)
-    if not at[-last:].all():
-        return None
-    return int(len(at) - np.argmin(at[::-1])) if not at.all() else 0
+    return held_from(at) if at[-last:].all() else None
 
 
 def main() -> None:
@@ -92,20 +84,12 @@ def main() -> None:
     p.add_argument("--root", type=Path, default=HERE)
     a = p.parse_args()
     folder = a.root / "runs" / a.run
-    content = controller.read(folder / "best.json")
-    run, _ = pinned_bearing.load(folder)
-    dt = content["timestep"] * content["control_interval"]
-    steps = round(content["duration"] / content["timestep"])
+    dt = control_step(folder)
     last = round(1.0 / dt)
     print("| held-out target | animator-grade | distance | target's side at the end (tx) "
           "| latched at | last second in the behind-branch |")
     print("|---|---|---|---|---|---|")
-    for point in targets.held_out(run.character.model, run.config.target_site,
-                                  run.config.target_radius):
-        rows: list[dict[str, float]] = []
-        model = mujoco.MjModel.from_xml_path(str(folder / "model.xml"))
-        ok, m = judged(run, model, recording(content, rows, expected), point, steps,
-                       int(content["frame_every"]), int(content["control_interval"]))
+    for point, ok, m, rows in traced(folder, expected):
         knee = np.array([expected(r)[0] for r in rows])
         i = latched_from(rows, knee, last)
         side = rows[-1]["target[0]"]
