@@ -65,7 +65,7 @@ def expected(s: dict[str, float]) -> np.ndarray:
 
 
 def recording(content: dict, rows: list[dict[str, float]],
-              transcribed: Callable[[dict[str, float]], np.ndarray] = expected
+              transcribed: Callable[[dict[str, float]], np.ndarray]
               ) -> Callable[[mujoco.MjModel], Callable[[mujoco.MjData], None]]:
     """A control that is the portable controller, checks the legs' commands against the
     transcription (of the senses, and the time as "t") and keeps each control step's senses
