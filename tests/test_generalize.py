@@ -160,5 +160,34 @@ def test_worst_aggregate_scores_a_controller_by_its_worst_target(tmp_path):
     old = "".join(line + "\n" for line in cfg.dumps(plain).splitlines()
                   if not line.startswith("aggregate"))  # a config.toml from before it
     assert "aggregate" in cfg.dumps(plain) and cfg.loads(old) == plain
-    with pytest.raises(EmotError, match="aggregate must be one of mean, worst"):
+    both = runner.build(tmp_path / "b", cfg.replace(config, aggregate="mean+worst"))
+    assert np.allclose(both.evaluator.evaluate(pop, context).fitness,
+                       (each.mean(axis=1) + each.max(axis=1)) / 2)
+    with pytest.raises(EmotError, match="aggregate must be one of mean, worst, mean\\+worst"):
         cfg.replace(config, aggregate="median")
+
+
+def test_the_average_of_mean_and_worst_prices_a_target_left_alone():
+    """The case it is for: reaching two targets of four and leaving two alone beats even
+    progress under the mean; under mean+worst even progress wins, as under the worst, but
+    closing on one target that isn't the worst still counts (under the worst it doesn't)."""
+    from emot.run.phenotypes import aggregate
+
+    cases = np.array([[0.05, 0.05, 1.0, 1.0],   # half reached, half left alone
+                      [0.6, 0.6, 0.6, 0.6],     # even progress everywhere
+                      [0.5, 0.6, 0.6, 0.6],     # and closer to one
+                      [0.0, 0.0, 0.0, np.inf]])  # a failed simulation
+    mean, worst, both = (aggregate(cases, h) for h in ("mean", "worst", "mean+worst"))
+    assert mean[0] < mean[1] and worst[1] < worst[0] and both[1] < both[0]
+    assert worst[2] == worst[1] and both[2] < both[1]
+    assert np.isinf(mean[3]) and np.isinf(worst[3]) and np.isinf(both[3])
+    with pytest.raises(EmotError, match="aggregate must be one of"):
+        aggregate(cases, "median")
+
+
+def test_the_cli_names_every_aggregate():
+    from emot.cli import build_parser
+
+    evolve = build_parser()._subparsers._group_actions[0].choices["evolve"]
+    choices = next(a.choices for a in evolve._actions if a.dest == "aggregate")
+    assert tuple(choices) == cfg.AGGREGATES

@@ -50,9 +50,10 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
     ev.add_argument("--starts", type=int, metavar="N", help="with --start-yaw / "
                     "--pose-noise: train each scenario from N perturbed starts, each its "
                     "own draw (default 1)")
-    ev.add_argument("--aggregate", choices=("mean", "worst"), help="one fitness from the "
-                    "scenarios' scores (many --targets or --starts): their mean (default) "
-                    "or the worst")
+    # emot.run.config.AGGREGATES (tested), named here as SELECTIONS are
+    ev.add_argument("--aggregate", choices=("mean", "worst", "mean+worst"), help="one "
+                    "fitness from the scenarios' scores (many --targets or --starts): their "
+                    "mean (default), the worst, or the average of the two (mean+worst)")
     # emot.gep.algorithm.SELECTIONS (tested), named here: the CLI starts without numba
     ev.add_argument("--selection", choices=("tournament", "roulette", "lexicase"),
                     help="how parents are chosen: a tournament on the fitness (default, the "

@@ -32,7 +32,8 @@ ADDED_LATER = {"targets": 0, "target_site": "target", "target_radius": [1.0, 2.0
                "pose_noise": 0.0, "starts": 1, "aggregate": "mean", "start_from": "",
                "start_digest": "", "fixed": {}}
 MAX_POSE_NOISE = 1.0  # radians: a "small start-pose noise", not a new pose
-AGGREGATES = ("mean", "worst")  # how an individual's scenarios make one fitness
+AGGREGATES = ("mean", "worst", "mean+worst")  # how an individual's scenarios make one
+# fitness (emot.run.phenotypes.aggregate)
 
 
 @dataclass(frozen=True)

@@ -17,10 +17,26 @@ import numpy as np
 from emot.errors import EmotError, UserTaskError
 from emot.gep.genome import GenomeSpec, Population
 from emot.gep.karva import Programs, compile_population, expressed_key
+from emot.run.config import AGGREGATES
 from emot.run.distributed import Job, measure_remote
 from emot.run.measure import Simulation, measure_programs, take_programs
 from emot.sim.model import Character
 from emot.tasks.base import Context, Task, check_fitness
+
+
+def aggregate(cases: np.ndarray, how: str) -> np.ndarray:
+    """One fitness per individual from its scenarios' (`cases`, [P, S], lower is better),
+    as RunConfig.aggregate names: `mean`; `worst` (the largest); `mean+worst`, the average
+    of the two. Why the third: under the mean a controller may leave some targets alone if
+    it does well enough on the others; under the worst, getting closer to any target but
+    the worst one gains nothing. Their average prices both (inf stays inf)."""
+    if how == "mean":
+        return cases.mean(axis=1)
+    if how == "worst":
+        return cases.max(axis=1)
+    if how == "mean+worst":
+        return 0.5 * (cases.mean(axis=1) + cases.max(axis=1))
+    raise EmotError(f"aggregate must be one of {', '.join(AGGREGATES)}, not {how!r}")
 
 
 @dataclass
@@ -81,7 +97,7 @@ class Evaluator:
                                 f"score() raised {type(exc).__name__}: {exc}") from exc
         fitness = check_fitness(self.task, raw_fitness, status == 0, context.generation)
         cases = fitness.reshape(-1, n_scen)
-        fitness = cases.max(axis=1) if self.aggregate == "worst" else cases.mean(axis=1)
+        fitness = aggregate(cases, self.aggregate)
         if not self.use_cache:
             cache.clear()
         return Evaluation(fitness, {n: v.reshape(-1, n_scen) for n, v in measures.items()},
