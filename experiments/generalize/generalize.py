@@ -7,16 +7,17 @@ evolve with the paper's parameters (Table 2) and judge the best on the 20 held-o
 
     .venv/bin/python experiments/generalize/generalize.py [--sizes 0,1,4,8,16] [--seeds 1-10]
         [--population N] [--functions add,sub,mul,div,ifneg,abs,sqrt] [--start-yaw DEG]
-        [--pose-noise RAD] [--starts N] [--aggregate worst] [--selection lexicase]
+        [--pose-noise RAD] [--starts N] [--aggregate worst|mean+worst] [--selection lexicase]
         [--task FILE] [--workers 2]
         [--report]
 
 `--functions` evolves with another function set (default: the paper's + - * / IfNeg; rows
 labelled with it).
 
-`--aggregate worst` scores a controller by its worst training target instead of the mean
-(`emot evolve --aggregate`; rows labelled with it). `--selection lexicase` chooses parents
-by epsilon-lexicase on the training targets' own scores (`emot evolve --selection`).
+`--aggregate worst` scores a controller by its worst training target instead of the mean,
+`mean+worst` by the average of the two (`emot evolve --aggregate`; rows labelled with
+it). `--selection lexicase` chooses parents by epsilon-lexicase on the training targets' own
+scores (`emot evolve --selection`).
 
 `--task` evolves with a fitness variant (a task file with the Jumper's measures and success,
 e.g. `variants/jumper_still.py`; rows labelled with its name).
