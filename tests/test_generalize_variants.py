@@ -106,6 +106,54 @@ def test_the_pinned_bearing_is_every_individuals_first_gene(tmp_path: Path) -> N
                                          pop.constants[i, 0]) == text
 
 
+def test_the_arrival_gate_holds_every_leg_gene_and_leaves_the_command_free(
+        tmp_path: Path) -> None:
+    """pinned_bearing.gating (--gate): after init and after every tell, every gene but the
+    bearing's reads `ifneg(distance - r, 0, command)`, whether the command is a formula or
+    a lone constant, and the command is the engine's own (position 3 on); a run's best.json
+    carries the gate, so the portable controller commands 0 within r and the command
+    outside."""
+    task = HERE / "variants" / "jumper_round_head_distance.py"
+    from emot.run import trust
+
+    trust.remember(task)
+    config = cfg.replace(cfg.RunConfig(task=str(task)), targets=2, gep_population_size=40)
+    run = runner.build(tmp_path / "run", config)
+    spec, lone = run.engine.spec, 0
+    gated = pinned_bearing.PinnedEngine(run.engine, 10.0, "turn", gate=0.04)
+    rng, again = np.random.default_rng(5), np.random.default_rng(5)
+    state, plain = gated.init(rng), run.engine.init(again)
+    for k in range(4):
+        pop = state.population
+        assert np.array_equal(pop.genes[:, 1:, 6:], plain.population.genes[:, 1:, 6:])
+        assert np.array_equal(pop.genes[:, 1:, 3], plain.population.genes[:, 1:, 3])
+        for i in range(pop.size):
+            for g in range(1, spec.n_genes):
+                text = formula.gene_text(spec, pop.genes[i, g], pop.dc[i, g],
+                                         pop.constants[i, g])
+                assert text.startswith("ifneg(distance - 0.04, 0.0, "), text
+                lone += pop.genes[i, g, 3] == spec.constant_symbol
+        fitness = np.random.default_rng(100 + k).random(pop.size)
+        plain = run.engine.tell(again, state, fitness)
+        state = gated.tell(rng, state, fitness)
+    assert lone > 0  # the case whose `?` order differs was met
+
+    tiny = cfg.replace(config, gep_population_size=6, generations=1, duration=0.2, seed=3)
+    summary = pinned_bearing.run_one(tiny, str(tmp_path), 10.0, "turn", gate=0.04)
+    assert summary["key"].startswith("pinned-turn+10-gate0.04-") and summary["gate"] == 0.04
+    content = controller.read(tmp_path / "runs" / summary["key"] / "best.json")
+    functions, terminals = set(spec.functions), set(spec.terminals)
+    near, far = ({name: 0.5 for name in terminals} | {"distance": d} for d in (0.03, 0.5))
+    for gene in content["genes"][1:]:
+        text = gene["expression"]
+        head, command = text.split(", ", 2)[:2], text.split(", ", 2)[2][:-1]
+        assert head == ["ifneg(distance - 0.04", "0"] or head == [
+            "ifneg(distance - 0.04", "0.0"], text
+        expr = controller.parse_expression(text, functions, terminals)
+        assert expr(near) == 0.0
+        assert expr(far) == controller.parse_expression(command, functions, terminals)(far)
+
+
 def test_the_gate_zeroes_every_command_within_its_radius() -> None:
     """gate_probe.gated: the run's formulas behind `ifneg(|target|^2 - r^2, 0, ...)`,
     which the portable controller (best.json's text) reads; radius 0 leaves them as is."""

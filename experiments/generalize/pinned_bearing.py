@@ -16,7 +16,12 @@ packaged fitness, measures and success); only the bearing's gene is held. Judged
 held-out targets as every row is (generalize.verdict).
 
     .venv/bin/python experiments/generalize/pinned_bearing.py --sizes 4 --seeds 101-104
-        [--gain 2] [--law turn] [--population 200] [--workers 2] [--report]
+        [--gain 2] [--law turn] [--gate 0.04] [--population 200] [--workers 2] [--report]
+
+With `--gate R` (a task that senses `distance`) the stop is given as well: every other gene
+is held at `ifneg(distance - R, 0, command)` — each command 0, so each velocity motor holds
+its joint, while the lamp is within R of the target — and only the commands evolve (Karva
+position 3 on: five of the head's ten positions). Runs in runs/pinned+GAIN-gateR-KEY/.
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
 verdicts in heldout/pinned+GAIN-KEY.json. A run cut short goes on from its last
@@ -31,6 +36,7 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import functools
 import json
 import shutil
 from collections.abc import Iterator
@@ -57,14 +63,16 @@ class PinnedEngine:
     engine: Engine
     gain: float
     law: str = "proportional"
+    gate: float = 0.0  # > 0: every other gene behind an arrival gate of this radius (m)
 
     @property
     def spec(self) -> Any:
         return self.engine.spec
 
     def pin(self, state: GepState) -> GepState:
-        return dataclasses.replace(state, population=pointing(self.spec, state.population,
-                                                              self.gain, self.law))
+        pop = pointing(self.spec, state.population, self.gain, self.law)
+        return dataclasses.replace(state, population=gating(self.spec, pop, self.gate)
+                                   if self.gate > 0 else pop)
 
     def init(self, rng: np.random.Generator) -> GepState:
         return self.pin(self.engine.init(rng))
@@ -102,6 +110,35 @@ def pointing(spec: Any, pop: Population, gain: float, law: str = "proportional"
     return out
 
 
+# The arrival gate, `ifneg(distance - r, 0, command)`, as Karva positions 0-5: ifneg's
+# arguments at 1-3, sub's at 4-5; position 3 (the command's root) is left to evolution. The
+# `?`s read the gene's constants through Dc in ORF order: position 2's is always the first
+# (it reads constant 0, held at 0), position 5's the second, or the third where the
+# command's root is itself a `?` (it reads constant 1, held at r); the command's own `?`s
+# read the other Dc entries, free.
+GATE = {0: "ifneg", 1: "sub", 2: "?", 4: "distance", 5: "?"}
+
+
+def gating(spec: Any, pop: Population, radius: float) -> Population:
+    """`pop` with every gene but the bearing's behind the arrival gate: each leg's and the
+    head's command is 0 (its velocity motor holds the joint) while the `distance` sense is
+    under `radius`, and evolves freely otherwise (position 3 and everything it reads)."""
+    names, out = list(spec.symbol_names), pop.copy()
+    if "distance" not in names:
+        raise EmotError("--gate needs a task that senses `distance` (e.g. "
+                        "variants/jumper_round_head_distance.py)")
+    for position, symbol in GATE.items():
+        out.genes[:, 1:, position] = (spec.constant_symbol if symbol == "?"
+                                      else names.index(symbol))
+    lone = out.genes[:, 1:, 3] == spec.constant_symbol  # the command is one constant
+    out.dc[:, 1:, 0] = 0
+    out.dc[:, 1:, 1] = np.where(lone, out.dc[:, 1:, 1], 1)
+    out.dc[:, 1:, 2] = np.where(lone, 1, out.dc[:, 1:, 2])
+    out.constants[:, 1:, 0] = 0.0
+    out.constants[:, 1:, 1] = radius
+    return out
+
+
 def load(folder: Path) -> tuple[runner.Run, Population]:
     """A pinned run and its best, as generalize.load gives them, except that the bearing's
     constants (a gain of 10 lies outside Table 2's -6..6, from which the engine draws the
@@ -115,16 +152,19 @@ def load(folder: Path) -> tuple[runner.Run, Population]:
     return run, generalize.best_individual(wide, content)
 
 
-def name(config: cfg.RunConfig, gain: float, law: str = "proportional") -> str:
-    return f"pinned{'' if law == 'proportional' else '-' + law}{gain:+g}-{sweep.key(config)}"
+def name(config: cfg.RunConfig, gain: float, law: str = "proportional", gate: float = 0.0
+         ) -> str:
+    gated = f"-gate{gate:g}" if gate > 0 else ""
+    return (f"pinned{'' if law == 'proportional' else '-' + law}{gain:+g}{gated}-"
+            f"{sweep.key(config)}")
 
 
 def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportional",
-            hooks: tuple[runner.Hook, ...] = ()) -> dict:
+            hooks: tuple[runner.Hook, ...] = (), gate: float = 0.0) -> dict:
     """Evolve one run with the pinned bearing and return its summary. A run a sweep cut
     short goes on from its last checkpoint, as if never stopped (sweep.run_one does so for
     emot's own runs; `emot resume` does not know the pin)."""
-    folder = Path(root) / "runs" / name(config, gain, law)
+    folder = Path(root) / "runs" / name(config, gain, law, gate)
     if folder.exists() and runner.is_locked(folder):  # never touch a run another process writes
         raise EmotError(f"{folder} is being run by another process (the same sweep started "
                         "twice?); wait for it to end")
@@ -133,20 +173,22 @@ def run_one(config: cfg.RunConfig, root: str, gain: float, law: str = "proportio
     if (folder / "best.json").exists():
         result = runner.load_run(folder)
     else:
-        result = (_continued(folder, config, gain, law, hooks)
-                  or _begun(folder, config, gain, law, hooks))
+        engine = functools.partial(PinnedEngine, gain=gain, law=law, gate=gate)
+        result = (_continued(folder, config, engine, hooks)
+                  or _begun(folder, config, engine, hooks))
     # the key the run began under (the folder's name): a key depends on the task's code,
     # which an edit during a long sweep would change under a key computed again here
-    return {**sweep.summarize(config, result), "key": folder.name, "gain": gain, "law": law}
+    return {**sweep.summarize(config, result), "key": folder.name, "gain": gain, "law": law,
+            **({"gate": gate} if gate > 0 else {})}
 
 
-def _begun(folder: Path, config: cfg.RunConfig, gain: float, law: str,
+def _begun(folder: Path, config: cfg.RunConfig, engine: Any,
            hooks: tuple[runner.Hook, ...]) -> runner.RunResult:
     """The run evolved from nothing in a fresh `folder`."""
     if folder.exists():
         shutil.rmtree(folder)  # cut short before its first checkpoint
     run = runner.build(folder, config)
-    run.engine = PinnedEngine(run.engine, gain, law)
+    run.engine = engine(run.engine)
     lock = runner.prepare_folder(folder, force=False)
     try:
         (folder / "config.toml").write_text(cfg.dumps(config))
@@ -160,7 +202,7 @@ def _begun(folder: Path, config: cfg.RunConfig, gain: float, law: str,
         lock.release()
 
 
-def _continued(folder: Path, config: cfg.RunConfig, gain: float, law: str,
+def _continued(folder: Path, config: cfg.RunConfig, engine: Any,
                hooks: tuple[runner.Hook, ...]) -> runner.RunResult | None:
     """The run carried on from its checkpoint (runner.resume's steps, with the pin and
     without its range check, which a gain of 10 fails); None where there is no complete
@@ -170,7 +212,7 @@ def _continued(folder: Path, config: cfg.RunConfig, gain: float, law: str,
     except EmotError:
         return None
     run = runner.build(folder, config, (folder / "model.xml").read_text())
-    run.engine = PinnedEngine(run.engine, gain, law)
+    run.engine = engine(run.engine)
     checkpoint.check_unchanged(folder, ck)
     run.files = ck.files
     with runner.FolderLock(folder):
@@ -184,7 +226,7 @@ def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
               ) -> Iterator[dict | None]:
     """Each config's summary in turn, as soon as its run ends (the runs not cached go on in
     the pool meanwhile); None for one neither cached nor run (--report)."""
-    paths = [root / "results" / f"{name(c, a.gain, a.law)}.json" for c in configs]
+    paths = [root / "results" / f"{name(c, a.gain, a.law, a.gate)}.json" for c in configs]
     with ExitStack() as stack:
         jobs = {}
         todo = [i for i, path in enumerate(paths) if not path.exists()]
@@ -192,7 +234,7 @@ def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
             pool = stack.enter_context(ProcessPoolExecutor(a.workers))
             threads = max(1, 2 // max(1, a.workers))
             jobs = {i: pool.submit(run_one, cfg.replace(configs[i], threads=threads),
-                                   str(root), a.gain, a.law) for i in todo}
+                                   str(root), a.gain, a.law, (), a.gate) for i in todo}
         for i, path in enumerate(paths):  # under the paths the sweep began with
             if i in jobs:
                 path.parent.mkdir(parents=True, exist_ok=True)  # a fresh --root has none
@@ -209,13 +251,17 @@ def main() -> None:
     p.add_argument("--law", choices=sorted(LAWS), default="proportional",
                    help=f"turn: at {TURN:g} rad/s while the target is more than {BEHIND:g} m "
                    "behind, then GAIN * target[1]")
+    p.add_argument("--gate", type=float, default=0.0, help="every other gene written as "
+                   "ifneg(distance - GATE, 0, command), the command evolved (metres; 0: none; "
+                   "needs the `distance` sense)")
     a = p.parse_args()
     root = a.root.resolve()
     print(driver.HEADER)
     for size in (int(s) for s in a.sizes.split(",")):
         configs = driver.row_configs(a, size)
         label = f"{driver.row_label(a, size)}, bearing {a.gain:g} target[1]" + (
-            f" ({a.law})" if a.law != "proportional" else "")
+            f" ({a.law})" if a.law != "proportional" else "") + (
+            f", gate {a.gate:g} m" if a.gate > 0 else "")
         for c, s in zip(configs, summaries(a, root, configs), strict=True):
             if not s:
                 continue
