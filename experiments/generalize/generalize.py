@@ -75,6 +75,8 @@ def add_row_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--sizes", default="0,1,4,8,16")
     p.add_argument("--seeds", default="1-10")
     p.add_argument("--population", type=int, default=None)
+    p.add_argument("--head", type=int, default=None, help="each gene's head length "
+                   "(Table 2: 10)")
     p.add_argument("--functions", default=",".join(cfg.EMOT_FUNCTIONS),
                    help="the function set, comma-separated (emot gep functions)")
     p.add_argument("--aggregate", choices=cfg.AGGREGATES, default="mean",
@@ -92,7 +94,7 @@ def row_configs(a: argparse.Namespace, size: int) -> list[cfg.RunConfig]:
     controller (keep_passing: the fittest that passed every training target, if one did),
     as `emot evolve jumper --targets N` gives it."""
     return [cfg.replace(cfg.RunConfig(), task=a.task, seed=s, targets=size,
-                        gep_population_size=a.population, start_yaw=a.start_yaw,
+                        gep_population_size=a.population, head=a.head, start_yaw=a.start_yaw,
                         pose_noise=a.pose_noise, starts=a.starts,
                         functions=tuple(a.functions.split(",")), aggregate=a.aggregate,
                         gep_selection=a.selection)
@@ -105,6 +107,7 @@ def row_label(a: argparse.Namespace, size: int) -> str:
         if a.start_yaw or a.pose_noise else "") + (
         f", functions {a.functions}" if a.functions != ",".join(cfg.EMOT_FUNCTIONS)
         else "") + (f", population {a.population}" if a.population else "") + (
+        f", head {a.head}" if a.head else "") + (
         f", {a.aggregate} target" if a.aggregate != "mean" else "") + (
         f", {a.selection}" if a.selection != "tournament" else "") + (
         f", {Path(a.task).stem}" if a.task != "jumper" else "")
