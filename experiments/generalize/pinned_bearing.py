@@ -21,7 +21,8 @@ held-out targets as every row is (generalize.verdict).
 With `--gate R` (a task that senses `distance`) the stop is given as well: every other gene
 is held at `ifneg(distance - R, 0, command)` — each command 0, so each velocity motor holds
 its joint, while the lamp is within R of the target — and only the commands evolve (Karva
-position 3 on: five of the head's ten positions). Runs in runs/pinned+GAIN-gateR-KEY/.
+position 3 on: at head 10, five of the ten head positions; `--head 15` gives them ten).
+Runs in runs/pinned+GAIN-gateR-KEY/.
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
 verdicts in heldout/pinned+GAIN-KEY.json. A run cut short goes on from its last
@@ -127,6 +128,8 @@ def gating(spec: Any, pop: Population, radius: float) -> Population:
     if "distance" not in names:
         raise EmotError("--gate needs a task that senses `distance` (e.g. "
                         "variants/jumper_round_head_distance.py)")
+    if spec.head < 4:  # ifneg and sub in the head, and the command's root a function
+        raise EmotError(f"--gate needs a head of at least 4 (this run's: {spec.head})")
     for position, symbol in GATE.items():
         out.genes[:, 1:, position] = (spec.constant_symbol if symbol == "?"
                                       else names.index(symbol))
