@@ -401,6 +401,26 @@ def test_the_round_distance_sense_adds_no_force_and_scores_as_the_head_price() -
     assert jumper_round_head_distance.SENSES[:-1] == jumper_round_head.SENSES
 
 
+def test_the_chatter_priced_variant_adds_up_to_a_whole_target_for_chatter() -> None:
+    """variants/jumper_round_head_distance_chatter.py: jumper_round_head_distance.py's score
+    plus 0 at or under 1 fast reversal a second, 1 at 4 or more, log-linear between, at every
+    phase; the same model and senses."""
+    sys.path.insert(0, str(HERE / "variants"))
+    import jumper_round_head_distance
+    import jumper_round_head_distance_chatter as chatter_priced
+
+    from emot.tasks.base import Context
+
+    for rate, price in ((0.5, 0.0), (1.0, 0.0), (2.0, 0.5), (4.0, 1.0), (9.0, 1.0)):
+        m = {**STRUCK_AND_NOT, "chatter": np.array([rate, rate])}
+        for generation in (1, 25, 50):
+            c = Context(generation, 50)
+            extra = chatter_priced.score(m, c) - jumper_round_head_distance.score(m, c)
+            assert extra == pytest.approx([price, price])
+    assert chatter_priced.SENSES == jumper_round_head_distance.SENSES
+    assert chatter_priced.TASK.character == jumper_round_head_distance.TASK.character
+
+
 def test_the_start_distance_sense_adds_no_force_and_is_the_start_distance() -> None:
     """jumper_round_start_distance.xml moves as jumper_round.xml, bit for bit, its `distance`
     is jumper_round_distance.xml's, its `start_distance` is the target's distance from where
