@@ -251,9 +251,11 @@ def test_a_pinned_run_with_a_gain_outside_the_constant_range_loads(tmp_path: Pat
     assert text == "ifneg(target[0] + 0.25, 6.0, target[1] * 10.0)"
 
 
-def test_a_pinned_run_cut_short_goes_on_exactly(tmp_path: Path) -> None:
+@pytest.mark.parametrize("gate", [0.0, 0.04])
+def test_a_pinned_run_cut_short_goes_on_exactly(tmp_path: Path, gate: float) -> None:
     """pinned_bearing.run_one started again on a run stopped after its first generation
-    carries it on from the checkpoint to the very run an uncut one evolves."""
+    carries it on from the checkpoint to the very run an uncut one evolves (with the
+    arrival gate too, on a task that senses `distance`)."""
 
     class Cut(Exception):
         pass
@@ -262,14 +264,21 @@ def test_a_pinned_run_cut_short_goes_on_exactly(tmp_path: Path) -> None:
         if line["generation"] == 1:
             raise Cut
 
-    config = cfg.replace(cfg.RunConfig(), targets=2, gep_population_size=6, generations=3,
-                         duration=0.2, seed=3)
-    whole = pinned_bearing.run_one(config, str(tmp_path / "whole"), 10.0, "turn")
+    task = "jumper"
+    if gate:
+        from emot.run import trust
+
+        task = str(HERE / "variants" / "jumper_round_head_distance.py")
+        trust.remember(Path(task))
+    config = cfg.replace(cfg.RunConfig(task=task), targets=2, gep_population_size=6,
+                         generations=3, duration=0.2, seed=3)
+    whole = pinned_bearing.run_one(config, str(tmp_path / "whole"), 10.0, "turn", gate=gate)
     with pytest.raises(Cut):
-        pinned_bearing.run_one(config, str(tmp_path / "cut"), 10.0, "turn", hooks=(cut,))
+        pinned_bearing.run_one(config, str(tmp_path / "cut"), 10.0, "turn", hooks=(cut,),
+                               gate=gate)
     folder = tmp_path / "cut" / "runs" / whole["key"]
     assert (folder / "checkpoint").exists() and not (folder / "best.json").exists()
-    again = pinned_bearing.run_one(config, str(tmp_path / "cut"), 10.0, "turn")
+    again = pinned_bearing.run_one(config, str(tmp_path / "cut"), 10.0, "turn", gate=gate)
     assert len(again["generations"]["best"]) == 3
     # not "simulated": the evaluation cache begins empty on resume, so it simulates more
     for field in ("final", "generations", "best_measures"):
@@ -278,6 +287,8 @@ def test_a_pinned_run_cut_short_goes_on_exactly(tmp_path: Path) -> None:
         assert again[field] == whole[field], field
     same = tmp_path / "whole" / "runs" / whole["key"] / "best.json"
     assert (folder / "best.json").read_bytes() == same.read_bytes()
+    legs = [g["expression"] for g in controller.read(folder / "best.json")["genes"][1:]]
+    assert all(e.startswith("ifneg(distance - 0.04, 0") for e in legs) == bool(gate)
 
 
 def test_the_formula_hop_branches_as_its_docstring_says() -> None:
