@@ -18,13 +18,15 @@ tuning seeds 101–104 (16 targets: `--targets training`) and then judged once o
 held-out targets, on each base, with the packaged Jumper's measures and success.
 
     .venv/bin/python experiments/generalize/hand_hop.py [--targets held-out|training]
-        [--bases square,round] [--verbose]
+        [--bases square,round] [--highs 11.5[,...]] [--ramps 0[,...]]
+        [--verbose]
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import itertools
 import tempfile
 from collections import Counter
 from collections.abc import Callable
@@ -57,6 +59,7 @@ class Hop:
     flat: float = 0.03  # m around RESTING_HEIGHT
     ahead: float = 0.05  # sideways share of the distance ...
     side: float = 0.04  # ... or metres, that count as straight ahead
+    ramp: float = 0.0  # s: the push's command rises from -A to +A over this long
 
     def control(self, model: mujoco.MjModel) -> Callable[[mujoco.MjData], None]:
         """A control for plain_loop (it keeps the cycle's decision between calls)."""
@@ -78,8 +81,9 @@ class Hop:
             hold = [-5.0 * data.qpos[j] for j in joints]
             a = decided["amplitude"]
             if a:
-                pushing = (data.time % self.cycle) < self.push_share * self.cycle
-                hold[0] = a if pushing else -a
+                into = data.time % self.cycle
+                rise = min(1.0, into / self.ramp) if self.ramp else 1.0
+                hold[0] = a * (2 * rise - 1) if into < self.push_share * self.cycle else -a
             data.ctrl[1:4] = hold
         return control
 
@@ -109,20 +113,27 @@ def main() -> None:
     p.add_argument("--targets", choices=("held-out", "training"), default="held-out")
     p.add_argument("--bases", default="square,round")
     p.add_argument("--verbose", action="store_true", help="one line per target")
+    p.add_argument("--highs", default=str(Hop.high),
+                   help="the amplitude's caps to compare (rad/s, comma-separated)")
+    p.add_argument("--ramps", default=str(Hop.ramp),
+                   help="the push's rise times to compare (s, comma-separated; 0: a step)")
     a = p.parse_args()
-    print("| base | targets | animator-grade | within 5 % | median distance | fallen (tilt > "
-          "20°) | checks failed (targets) |\n" + "|---" * 7 + "|")
-    for base in a.bases.split(","):
-        run = built(base)
+    print("| base | cap | ramp | targets | animator-grade | within 5 % | median distance | "
+          "fallen (tilt > 20°) | checks failed (targets) |\n" + "|---" * 9 + "|")
+    settings = itertools.product(a.bases.split(","), map(float, a.highs.split(",")),
+                                 map(float, a.ramps.split(",")))
+    for base, high, ramp in settings:
+        run, hop = built(base), Hop(high=high, ramp=ramp)
         results = []
         for point in points(run, a.targets):
-            results.append(judge(run, Hop(), point))
+            results.append(judge(run, hop, point))
             if a.verbose:
                 print(f"  {base}: {'pass' if results[-1][0] else 'fail'} "
                       + line(point, results[-1][1]), flush=True)
         d = np.array([m["distance"] for _, m in results])
         failing = Counter(c for _, m in results for c in failed_checks(m))
-        print(f"| {base} | {a.targets} ({len(results)}) | {sum(ok for ok, _ in results)} | "
+        print(f"| {base} | {high:g} rad/s | {ramp:g} s | {a.targets} ({len(results)}) | "
+              f"{sum(ok for ok, _ in results)} | "
               f"{int(np.sum(d <= 0.05))} | {100 * np.median(d):.1f} % | "
               f"{sum(m['tilt'] > 20 for _, m in results)} | "
               + (", ".join(f"{n} {c}" for n, c in failing.most_common()) or "none") + " |",
