@@ -432,6 +432,26 @@ def test_the_chatter_priced_variant_adds_up_to_a_whole_target_for_chatter() -> N
     assert chatter_priced.TASK.character == jumper_round_head_distance.TASK.character
 
 
+def test_the_late_chatter_variant_prices_chatter_by_the_generation_s_share() -> None:
+    """variants/jumper_round_head_distance_chatter_late.py: jumper_round_head_distance.py's
+    score plus (p / P) times the chatter term (0 at or under 1 fast reversal a second, 1 at 4
+    or more): 2 % of a target at generation 1 of 50, half at 25, a whole one at 50."""
+    sys.path.insert(0, str(HERE / "variants"))
+    import jumper_round_head_distance
+    import jumper_round_head_distance_chatter_late as late
+
+    from emot.tasks.base import Context
+
+    for rate, term in ((1.0, 0.0), (2.0, 0.5), (4.0, 1.0), (9.0, 1.0)):
+        m = {**STRUCK_AND_NOT, "chatter": np.array([rate, rate])}
+        for generation, share in ((1, 0.02), (25, 0.5), (50, 1.0)):
+            c = Context(generation, 50)
+            extra = late.score(m, c) - jumper_round_head_distance.score(m, c)
+            assert extra == pytest.approx([share * term] * 2)
+    assert late.SENSES == jumper_round_head_distance.SENSES
+    assert late.TASK.character == jumper_round_head_distance.TASK.character
+
+
 def test_the_start_distance_sense_adds_no_force_and_is_the_start_distance() -> None:
     """jumper_round_start_distance.xml moves as jumper_round.xml, bit for bit, its `distance`
     is jumper_round_distance.xml's, its `start_distance` is the target's distance from where
