@@ -488,6 +488,18 @@ def test_the_start_distance_sense_adds_no_force_and_is_the_start_distance() -> N
     assert (*jumper_round_head_distance.SENSES, "start_distance") == ours.SENSES
 
 
+def test_jitter_reading_counts_the_command_s_flips_and_those_on_the_angle_s() -> None:
+    """jitter_reading.flips: a flip is a sign change between two steps with the gate open;
+    it is the angle's too where the angle changed sign on the same step."""
+    import jitter_reading
+
+    cmd = np.array([12.0, -12.0, 12.0, 12.0, -12.0, 12.0, 0.0, -12.0])
+    angle = np.array([-0.1, 0.1, -0.1, -0.2, -0.1, 0.2, 0.2, 0.3])
+    open_ = np.array([1.0, 1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0])
+    # flips at steps 1, 2 (angle flips too), 4 (angle keeps its sign); 5 is gated; 0 is no sign
+    assert jitter_reading.flips(cmd, angle, open_) == (3, 2)
+
+
 def test_side_reading_transcribes_seed_6s_legs_exactly() -> None:
     """side_reading.py's formulas are the kept controller's (controllers/KEY.json), on random
     senses on both sides of the target and of every test: what its reading rests on."""

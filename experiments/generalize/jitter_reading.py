@@ -54,6 +54,14 @@ def knee_rows(content: dict, rows: list[tuple[float, float, float]]
     return control
 
 
+def flips(cmd: np.ndarray, angle: np.ndarray, open_: np.ndarray) -> tuple[int, int]:
+    """The command's sign flips between two control steps with the gate open, and how many
+    of them fall where the angle's sign flipped too."""
+    both = (open_[1:] > 0) & (open_[:-1] > 0)
+    flipped = both & (cmd[1:] * cmd[:-1] < 0)
+    return int(flipped.sum()), int((flipped & (angle[1:] * angle[:-1] < 0)).sum())
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--run", default=SEED_103)
@@ -74,12 +82,9 @@ def main() -> None:
         _, m = judged(run, model, knee_rows(content, rows), point, steps,
                       int(content["frame_every"]), int(content["control_interval"]))
         cmd, angle, open_ = np.array(rows).T
-        both = (open_[1:] > 0) & (open_[:-1] > 0)
-        flips = both & (cmd[1:] * cmd[:-1] < 0)
-        with_angle = flips & (angle[1:] * angle[:-1] < 0)
+        flipped, with_angle = flips(cmd, angle, open_)
         print(f"| ({point[0]:.2f}, {point[1]:.2f}) | {100 * m['distance']:.1f} % | "
-              f"{m['chatter']:.1f}/s | {int(open_.sum())} | {int(flips.sum())} | "
-              f"{int(with_angle.sum())} | "
+              f"{m['chatter']:.1f}/s | {int(open_.sum())} | {flipped} | {with_angle} | "
               f"{100 * np.mean(np.abs(cmd[open_ > 0]) >= CLIP - 1e-9):.0f} % |", flush=True)
 
 
