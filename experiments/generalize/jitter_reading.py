@@ -13,7 +13,8 @@ steps before the gate closes, the knee command's sign flips and how many of them
 step where the knee's angle changed sign (else: where the numerator did), and how often the
 command sits at its clip.
 
-    .venv/bin/python experiments/generalize/jitter_reading.py [--run KEY]
+    .venv/bin/python experiments/generalize/jitter_reading.py [--run KEY --seed S
+        --targets N] [--joint k2]
 
 (the run folder runs/KEY comes from the gated head-15 pilot's command in RESULTS.md.)
 """
@@ -37,13 +38,13 @@ SEED_103 = "pinned-turn+10-gate0.04-e225af277e4fa960"
 CLIP = 12.0
 
 
-def knee_rows(content: dict, rows: list[tuple[float, float, float]]
+def knee_rows(content: dict, rows: list[tuple[float, float, float]], joint: str = "k1"
               ) -> Callable[[mujoco.MjModel], Callable[[mujoco.MjData], None]]:
     """A control that is the portable controller and keeps, each control step, the knee's
-    command, the knee's angle and whether the gate is open (the lamp farther than 4 cm)."""
+    command, `joint`'s angle and whether the gate is open (the lamp farther than 4 cm)."""
     def control(model: mujoco.MjModel) -> Callable[[mujoco.MjData], None]:
         brain = controller.PortableController(content, model)
-        act, adr = model.actuator("k1").id, model.joint("k1").qposadr[0]
+        act, adr = model.actuator("k1").id, model.joint(joint).qposadr[0]
         distance = brain.addresses["distance"]
 
         def step(data: mujoco.MjData) -> None:
@@ -66,20 +67,22 @@ def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--run", default=SEED_103)
     p.add_argument("--seed", type=int, default=103, help="the run's seed (its training targets)")
+    p.add_argument("--targets", type=int, default=4, help="the run's training-set size")
+    p.add_argument("--joint", default="k1", help="whose angle's sign flips are compared")
     a = p.parse_args()
     folder = HERE / "runs" / a.run
     content = controller.read(folder / "best.json")
     run, _ = pinned_bearing.load(folder)
     steps = round(content["duration"] / content["timestep"])
-    points = targets.training(run.character.model, a.seed, 4, run.config.target_site,
+    points = targets.training(run.character.model, a.seed, a.targets, run.config.target_site,
                               run.config.target_radius)
     print("| training target | distance | chatter | control steps, gate open | command sign "
-          "flips | of them with the knee's angle changing sign | command at its clip |\n"
+          f"flips | of them with {a.joint}'s angle changing sign | command at its clip |\n"
           + "|---" * 7 + "|")
     for point in points:
         rows: list[tuple[float, float, float]] = []
         model = mujoco.MjModel.from_xml_path(str(folder / "model.xml"))
-        _, m = judged(run, model, knee_rows(content, rows), point, steps,
+        _, m = judged(run, model, knee_rows(content, rows, a.joint), point, steps,
                       int(content["frame_every"]), int(content["control_interval"]))
         cmd, angle, open_ = np.array(rows).T
         flipped, with_angle = flips(cmd, angle, open_)
