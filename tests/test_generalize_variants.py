@@ -452,6 +452,29 @@ def test_the_late_chatter_variant_prices_chatter_by_the_generation_s_share() -> 
     assert late.TASK.character == jumper_round_head_distance.TASK.character
 
 
+def test_the_calm_arrival_variant_charges_0_2_unless_arrived_and_less_when_calm() -> None:
+    """variants/jumper_round_head_distance_calm_arrival.py: jumper_round_head_distance.py's
+    score plus 0.2 on a target not reached (distance over 5 %, whatever the chatter), 0.2
+    times the chatter term on one reached, at every generation."""
+    sys.path.insert(0, str(HERE / "variants"))
+    import jumper_round_head_distance
+    import jumper_round_head_distance_calm_arrival as calm_arrival
+
+    from emot.tasks.base import Context
+
+    for distance, rate, price in ((0.3, 0.5, 0.2), (0.3, 9.0, 0.2), (0.06, 1.0, 0.2),
+                                  (0.05, 1.0, 0.0), (0.02, 0.5, 0.0), (0.02, 2.0, 0.1),
+                                  (0.02, 4.0, 0.2), (0.02, 9.0, 0.2)):
+        m = {**STRUCK_AND_NOT, "distance": np.array([distance] * 2),
+             "chatter": np.array([rate] * 2)}
+        for generation in (1, 25, 50):
+            c = Context(generation, 50)
+            extra = calm_arrival.score(m, c) - jumper_round_head_distance.score(m, c)
+            assert extra == pytest.approx([price] * 2)
+    assert calm_arrival.SENSES == jumper_round_head_distance.SENSES
+    assert calm_arrival.TASK.character == jumper_round_head_distance.TASK.character
+
+
 def test_the_start_distance_sense_adds_no_force_and_is_the_start_distance() -> None:
     """jumper_round_start_distance.xml moves as jumper_round.xml, bit for bit, its `distance`
     is jumper_round_distance.xml's, its `start_distance` is the target's distance from where
