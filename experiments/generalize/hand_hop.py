@@ -120,10 +120,11 @@ def main() -> None:
     a = p.parse_args()
     print("| base | cap | ramp | targets | animator-grade | within 5 % | median distance | "
           "fallen (tilt > 20°) | checks failed (targets) |\n" + "|---" * 9 + "|")
-    settings = itertools.product(a.bases.split(","), map(float, a.highs.split(",")),
+    runs = {base: built(base) for base in a.bases.split(",")}  # one build per base
+    settings = itertools.product(runs, map(float, a.highs.split(",")),
                                  map(float, a.ramps.split(",")))
     for base, high, ramp in settings:
-        run, hop = built(base), Hop(high=high, ramp=ramp)
+        run, hop = runs[base], Hop(high=high, ramp=ramp)
         results = []
         for point in points(run, a.targets):
             results.append(judge(run, hop, point))
