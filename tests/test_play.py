@@ -6,6 +6,7 @@ The fixture is the best of experiments/quality's Jumper seed 8 (Table 2, animato
 
 from __future__ import annotations
 
+import re
 import shutil
 import subprocess
 import sys
@@ -131,4 +132,29 @@ def test_a_push_moves_the_character(page):
         return np.array(pg.evaluate("window.emotPlay.root()"))
 
     assert np.linalg.norm(after(True) - after(False)) > 1e-3
+    assert errors == []
+
+
+def test_the_pages_functions_are_the_engines_bit_for_bit():
+    """Every primitive of emot.gep.primitives has its twin in the player's FUNCTIONS table,
+    and Chromium computes what the engine does on the registration samples, near the
+    guards (1e-9, 50, 1e15) and at random: the live motion is the run's only if so."""
+    from emot.gep.primitives import PRIMITIVES
+
+    text = (Path(play.__file__).parent / "play_template.html").read_text()
+    table = re.search(r"const FUNCTIONS = (\{.*?\n\});", text, re.S).group(1)
+    rng = np.random.default_rng(7)
+    samples = [0.0, -1.0, -2.5, -1e6, 1.0, 2.5, 1e6, 1e-9, -1e-9, 2e-9, 50.0, 51.0, 1e15,
+               -1e16, *rng.normal(0, 4, 40)]
+    cases = [[float(rng.choice(samples)) for _ in range(3)] for _ in range(300)]
+    with chromium() as (pg, errors, _):
+        names = pg.evaluate(f"Object.keys({table})")
+        script = ("([cases, arity]) => { const F = " + table + "; return Object.keys(arity)"
+                  ".map((n) => cases.map((c) => F[n](...c.slice(0, arity[n])))); }")
+        got = pg.evaluate(script, [cases, {p.name: p.arity for p in PRIMITIVES}])
+    assert sorted(names) == sorted(p.name for p in PRIMITIVES)
+    for p, values in zip(PRIMITIVES, got, strict=True):
+        for c, value in zip(cases, values, strict=True):
+            # playwright hands integral values over as int: compare as doubles
+            assert float(value) == p.scalar(*c[: p.arity]), (p.name, c)
     assert errors == []

@@ -32,6 +32,7 @@ _TANH = numba.njit(BY_NAME["tanh"].scalar)
 _EXP = numba.njit(BY_NAME["exp"].scalar)
 _LOG = numba.njit(BY_NAME["log"].scalar)
 _SQ = numba.njit(BY_NAME["sq"].scalar)
+_AQ = numba.njit(BY_NAME["aq"].scalar)
 
 
 @numba.njit(cache=True, inline="always")
@@ -69,6 +70,8 @@ def apply(op, a, b, c):
         return _LOG(a)
     if op == 15:
         return _SQ(a)
+    if op == 16:
+        return _AQ(a, b)
     return np.nan
 
 

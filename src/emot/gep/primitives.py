@@ -88,6 +88,12 @@ def _sq(x: float) -> float:
     return x * x
 
 
+def _aq(x: float, y: float) -> float:
+    # sqrt(1 + y*y) rather than hypot: every step is correctly rounded (IEEE 754), so the
+    # kernel, the oracle and the browser player agree to the bit
+    return x / math.sqrt(1.0 + y * y)
+
+
 @dataclass(frozen=True)
 class Primitive:
     """One function of the function set."""
@@ -164,6 +170,10 @@ _TABLE = (
               "protected logarithm: math.log(abs(x)) if abs(x) > 1e-9 else 0.0", "L",
               _exact_log),
     Primitive("sq", 1, 15, _sq, lambda sp, x: x**2, None, "x * x", "P"),
+    # the analytic quotient (Ni, Drieberg & Rockett 2013, IEEE TEVC 17(1)): a division
+    # without a pole or a sign change in y, proposed for programs that generalize
+    Primitive("aq", 2, 16, _aq, lambda sp, x, y: x / sp.sqrt(1 + y**2), None,
+              "analytic quotient: x / math.sqrt(1.0 + y * y)"),
 )
 
 # Samples every primitive must map to finite values (registration check).
