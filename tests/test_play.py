@@ -135,7 +135,7 @@ def test_a_push_moves_the_character(page):
     assert errors == []
 
 
-def test_the_pages_functions_are_the_engines_bit_for_bit():
+def test_the_pages_functions_are_the_engines_bit_for_bit(page):
     """Every primitive of emot.gep.primitives has its twin in the player's FUNCTIONS table,
     and Chromium computes what the engine does on the registration samples, near the
     guards (1e-9, 50, 1e15) and at random: the live motion is the run's only if so."""
@@ -147,11 +147,11 @@ def test_the_pages_functions_are_the_engines_bit_for_bit():
     samples = [0.0, -1.0, -2.5, -1e6, 1.0, 2.5, 1e6, 1e-9, -1e-9, 2e-9, 50.0, 51.0, 1e15,
                -1e16, *rng.normal(0, 4, 40)]
     cases = [[float(rng.choice(samples)) for _ in range(3)] for _ in range(300)]
-    with chromium() as (pg, errors, _):
-        names = pg.evaluate(f"Object.keys({table})")
-        script = ("([cases, arity]) => { const F = " + table + "; return Object.keys(arity)"
-                  ".map((n) => cases.map((c) => F[n](...c.slice(0, arity[n])))); }")
-        got = pg.evaluate(script, [cases, {p.name: p.arity for p in PRIMITIVES}])
+    pg, errors, _, _ = page  # the module's browser: one sync Playwright at a time
+    names = pg.evaluate(f"Object.keys({table})")
+    script = ("([cases, arity]) => { const F = " + table + "; return Object.keys(arity)"
+              ".map((n) => cases.map((c) => F[n](...c.slice(0, arity[n])))); }")
+    got = pg.evaluate(script, [cases, {p.name: p.arity for p in PRIMITIVES}])
     assert sorted(names) == sorted(p.name for p in PRIMITIVES)
     for p, values in zip(PRIMITIVES, got, strict=True):
         for c, value in zip(cases, values, strict=True):
