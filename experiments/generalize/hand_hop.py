@@ -60,6 +60,8 @@ class Hop:
     ahead: float = 0.05  # sideways share of the distance ...
     side: float = 0.04  # ... or metres, that count as straight ahead
     ramp: float = 0.0  # s: the push's command rises from -A to +A over this long
+    back: float = 1.0  # the rest of the cycle drives the knee at -back * A
+    arm: float = 0.0  # rad: the upper arm (k2) is held here while the lamp hops, at 0 after
 
     def control(self, model: mujoco.MjModel) -> Callable[[mujoco.MjData], None]:
         """A control for plain_loop (it keeps the cycle's decision between calls)."""
@@ -83,7 +85,9 @@ class Hop:
             if a:
                 into = data.time % self.cycle
                 rise = min(1.0, into / self.ramp) if self.ramp else 1.0
-                hold[0] = a * (2 * rise - 1) if into < self.push_share * self.cycle else -a
+                hold[0] = (a * (2 * rise - 1) if into < self.push_share * self.cycle
+                           else -self.back * a)
+                hold[1] = -5.0 * (data.qpos[joints[1]] - self.arm)
             data.ctrl[1:4] = hold
         return control
 
