@@ -11,8 +11,11 @@ seeded generator, each judged on the 16 training targets of tuning seeds 101–1
 `--targets training`). The best on those (most animator-grade; then fewest sinking
 failures; then the smallest median distance) is judged once on the 20 held-out targets.
 
-    .venv/bin/python experiments/generalize/hop_search.py [--settings 240] [--seed 1]
-        [--workers 2]
+    .venv/bin/python experiments/generalize/hop_search.py [--settings 300] [--seed 1]
+        [--workers 2] [--around results/hop_search-1-300.json]
+
+With `--around CACHE` the gaits are drawn nearer that search's best (a second stage, each
+number within 15 % of it), which is judged on the training targets again as the centre.
 
 Every setting's training result is cached in results/hop_search-SEED-N.json (the search
 is not run again if it exists).
@@ -50,6 +53,20 @@ def drawn(rng: np.random.Generator, at: Hop = HAND) -> Hop:
         back=rng.uniform(0.5, 1.0), arm=rng.uniform(-0.3, 0.3))
 
 
+def refined(rng: np.random.Generator, at: Hop) -> Hop:
+    """One gait nearer `at` (a first search's best): each number scaled by 0.85–1.15, the
+    push's rise moved by up to 20 ms, the return scaled by 0.9–1.1 (at most 1), the arm
+    moved by up to 0.15 rad."""
+    def near(x: float) -> float:
+        return x * rng.uniform(0.85, 1.15)
+    low = near(at.low)
+    return dataclasses.replace(
+        at, cycle=near(at.cycle), push_share=near(at.push_share), per_metre=near(at.per_metre),
+        low=low, high=min(12.0, max(low + 0.5, near(at.high))),
+        ramp=max(0.0, at.ramp + rng.uniform(-0.02, 0.02)),
+        back=min(1.0, at.back * rng.uniform(0.9, 1.1)), arm=at.arm + rng.uniform(-0.15, 0.15))
+
+
 def judged_on(hop: Hop, which: str) -> dict:
     """`hop` on the round base's training or held-out targets: its count and failures."""
     run = built("round")
@@ -69,6 +86,10 @@ def rank(result: dict) -> tuple:
             result["median_distance"])
 
 
+def best_of(results: list[dict]) -> dict:
+    return sorted(results, key=rank)[0]
+
+
 def row(name: str, r: dict) -> str:
     h = r["hop"]
     gait = (f"cycle {h['cycle']:.2f} s, push {h['push_share']:.2f}, A = 6 + d/"
@@ -79,12 +100,17 @@ def row(name: str, r: dict) -> str:
             f"{100 * r['median_distance']:.1f} % | {100 * r['deepest']:.2f} cm | {failing} |")
 
 
-def search(n: int, seed: int, workers: int) -> list[dict]:
-    cache = HERE / "results" / f"hop_search-{seed}-{n}.json"
+def search(n: int, seed: int, workers: int, around: Path | None = None) -> list[dict]:
+    """Every gait's training result: hand_hop's and `n` drawn around it, or with `around`
+    (an earlier search's cache) that search's best and `n` drawn nearer it."""
+    start = HAND if around is None else Hop(**best_of(json.loads(around.read_text()))["hop"])
+    tail = "" if around is None else "-around-" + around.stem.removeprefix("hop_search-")
+    cache = HERE / "results" / f"hop_search-{seed}-{n}{tail}.json"
     if cache.exists():
         return json.loads(cache.read_text())
     rng = np.random.default_rng(seed)
-    hops = [HAND] + [drawn(rng) for _ in range(n)]  # hand_hop's own gait first
+    draw = drawn if around is None else refined
+    hops = [start] + [draw(rng, start) for _ in range(n)]  # the centre first
     with ProcessPoolExecutor(workers) as pool:
         results = list(pool.map(judged_on, hops, ["training"] * len(hops)))
     cache.write_text(json.dumps(results, indent=1) + "\n")
@@ -93,15 +119,18 @@ def search(n: int, seed: int, workers: int) -> list[dict]:
 
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--settings", type=int, default=240, help="gaits drawn")
+    p.add_argument("--settings", type=int, default=300, help="gaits drawn")
     p.add_argument("--seed", type=int, default=1, help="the draw's seed")
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--around", type=Path, default=None,
+                   help="an earlier search's cache (results/hop_search-*.json): draw nearer "
+                        "its best")
     a = p.parse_args()
-    results = search(a.settings, a.seed, a.workers)
+    results = search(a.settings, a.seed, a.workers, a.around)
     ordered = sorted(results, key=rank)
     print("| gait | numbers | animator-grade | within 5 % | median distance | deepest sinking "
           "| checks failed (targets) |\n" + "|---" * 7 + "|")
-    print(row("hand_hop's, training", results[0]))
+    print(row("the centre (hand_hop's or --around's best), training", results[0]))
     for i, r in enumerate(ordered[:5]):
         print(row(f"drawn, training, rank {i + 1}", r))
     counts = Counter(r["animator_grade"] for r in results[1:])
