@@ -545,3 +545,39 @@ def test_side_reading_transcribes_seed_6s_legs_exactly() -> None:
         assert np.allclose(data.ctrl[legs], side_reading.expected(s), rtol=0, atol=1e-9)
         branches.add(side_reading.behind(s))
     assert branches == {True, False}
+
+
+def test_the_hop_search_draws_within_its_stated_ranges() -> None:
+    """hop_search.py's draws: each number within the factor its docstring gives, the arm and
+    the return within their bands, the caps ordered; the same seed, the same gaits."""
+    import hop_search
+
+    centre = hop_search.HAND
+    for draw, factor, arm in ((hop_search.drawn, 0.3, 0.3), (hop_search.refined, 0.15, 0.15)):
+        rng = np.random.default_rng(7)
+        hops = [draw(rng, centre) for _ in range(200)]
+        for h in hops:
+            for name in ("cycle", "push_share", "per_metre", "low"):
+                ratio = getattr(h, name) / getattr(centre, name)
+                assert 1 - factor <= ratio <= 1 + factor, name
+            assert h.low + 0.5 <= h.high <= 12.0
+            assert abs(h.arm - centre.arm) <= arm and 0.5 <= h.back <= 1.0 and h.ramp >= 0
+        again = np.random.default_rng(7)
+        assert hops[:3] == [draw(again, centre) for _ in range(3)]
+
+
+def test_the_hop_search_s_best_gait_is_animator_grade_on_13_held_out_targets() -> None:
+    """RESULTS.md's ceiling: the first stage's best (chosen from its cached training results)
+    judged on the 20 held-out targets, as the note reports it."""
+    import json
+
+    import hop_search
+
+    cache = HERE / "results" / "hop_search-1-300.json"
+    results = json.loads(cache.read_text())
+    assert len(results) == 301 and results[0]["hop"] == hop_search.dataclasses.asdict(
+        hop_search.HAND)
+    best = hop_search.best_of(results)
+    assert best["animator_grade"] == 11 and best["hop"]["arm"] == pytest.approx(0.28, abs=0.005)
+    held_out = hop_search.judged_on(hop_search.Hop(**best["hop"]), "held-out")
+    assert (held_out["animator_grade"], held_out["within_5"]) == (13, 18)
