@@ -577,6 +577,9 @@ def test_the_hop_search_s_best_gait_is_animator_grade_on_13_held_out_targets() -
     results = json.loads(cache.read_text())
     assert len(results) == 301 and results[0]["hop"] == hop_search.dataclasses.asdict(
         hop_search.HAND)
+    rng = np.random.default_rng(1)  # the cache holds the gaits its seed draws, in order
+    assert [r["hop"] for r in results[1:]] == [
+        hop_search.dataclasses.asdict(hop_search.drawn(rng)) for _ in range(300)]
     best = hop_search.best_of(results)
     assert best["animator_grade"] == 11 and best["hop"]["arm"] == pytest.approx(0.28, abs=0.005)
     held_out = hop_search.judged_on(hop_search.Hop(**best["hop"]), "held-out")

@@ -27,6 +27,7 @@ import argparse
 import dataclasses
 import json
 from collections import Counter
+from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
@@ -35,36 +36,38 @@ from failures import failed_checks
 from hand_hop import Hop, built, judge, points
 
 HERE = Path(__file__).resolve().parent
-
-
 HAND = Hop()  # hand_hop's gait (frozen)
+
+
+def _scaled(rng: np.random.Generator, at: Hop, spread: float,
+            **others: Callable[[], float]) -> Hop:
+    """`at` with the cycle, the push's share, the amplitude's law and caps each scaled by a
+    factor in [1 - spread, 1 + spread] (the high cap at most 12 rad/s and 0.5 above the low)
+    and the numbers in `others` drawn by their functions, in this order."""
+    def near(x: float) -> float:
+        return x * rng.uniform(1 - spread, 1 + spread)
+    low = near(at.low)
+    return dataclasses.replace(
+        at, cycle=near(at.cycle), push_share=near(at.push_share), per_metre=near(at.per_metre),
+        low=low, high=min(12.0, max(low + 0.5, near(at.high))),
+        **{name: draw() for name, draw in others.items()})
 
 
 def drawn(rng: np.random.Generator, at: Hop = HAND) -> Hop:
     """One gait near `at` (hand_hop's, hand-tuned on the same training targets): each number
     that shapes the hop scaled by a factor in [0.7, 1.3], the push's rise 0–0.08 s, the
     return 0.5–1 of the push, the arm held at −0.3 to 0.3 rad."""
-    def near(x: float) -> float:
-        return x * rng.uniform(0.7, 1.3)
-    low = near(at.low)
-    return dataclasses.replace(
-        at, cycle=near(at.cycle), push_share=near(at.push_share), per_metre=near(at.per_metre),
-        low=low, high=min(12.0, max(low + 0.5, near(at.high))), ramp=rng.uniform(0.0, 0.08),
-        back=rng.uniform(0.5, 1.0), arm=rng.uniform(-0.3, 0.3))
+    return _scaled(rng, at, 0.3, ramp=lambda: rng.uniform(0.0, 0.08),
+                   back=lambda: rng.uniform(0.5, 1.0), arm=lambda: rng.uniform(-0.3, 0.3))
 
 
 def refined(rng: np.random.Generator, at: Hop) -> Hop:
     """One gait nearer `at` (a first search's best): each number scaled by 0.85–1.15, the
     push's rise moved by up to 20 ms, the return scaled by 0.9–1.1 (at most 1), the arm
     moved by up to 0.15 rad."""
-    def near(x: float) -> float:
-        return x * rng.uniform(0.85, 1.15)
-    low = near(at.low)
-    return dataclasses.replace(
-        at, cycle=near(at.cycle), push_share=near(at.push_share), per_metre=near(at.per_metre),
-        low=low, high=min(12.0, max(low + 0.5, near(at.high))),
-        ramp=max(0.0, at.ramp + rng.uniform(-0.02, 0.02)),
-        back=min(1.0, at.back * rng.uniform(0.9, 1.1)), arm=at.arm + rng.uniform(-0.15, 0.15))
+    return _scaled(rng, at, 0.15, ramp=lambda: max(0.0, at.ramp + rng.uniform(-0.02, 0.02)),
+                   back=lambda: min(1.0, at.back * rng.uniform(0.9, 1.1)),
+                   arm=lambda: at.arm + rng.uniform(-0.15, 0.15))
 
 
 def judged_on(hop: Hop, which: str) -> dict:
