@@ -26,6 +26,16 @@ def madzia():
     return sim_model.load("madzia")
 
 
+def filtered(name: str, tau: float = 0.02) -> sim_model.Character:
+    """A packaged character with every motor's command low-passed (a servo's bandwidth)."""
+    spec = sim_model.load_spec(name)
+    for actuator in spec.actuators:
+        actuator.dyntype = mujoco.mjtDyn.mjDYN_FILTER
+        actuator.dynprm[0] = tau
+        actuator.actearly = True
+    return sim_model.compile_spec(spec, f"{name}, filtered")
+
+
 def test_jumper_is_the_papers(jumper):
     m = jumper.model
     assert jumper.actuators == ("k0", "k1", "k2", "k3")
@@ -62,7 +72,11 @@ def gep_population(character, size, seed, head=6):
     return spec, random_population(np.random.default_rng(seed), spec, size)
 
 
-def test_batch_equals_plain_loop_driven_by_the_reference(jumper):
+@pytest.mark.parametrize("filter_commands", [False, True])
+def test_batch_equals_plain_loop_driven_by_the_reference(jumper, filter_commands):
+    if filter_commands:  # the motors' filter state (act) is simulated the same way too
+        jumper = filtered("jumper")
+        assert jumper.model.na == jumper.model.nu
     spec, pop = gep_population(jumper, 4, seed=11)
     programs = compile_population(spec, pop)
     trace = rollout(jumper, lambda x, out: evaluate_each(programs, x, out), 4, 150,
@@ -132,8 +146,21 @@ BAD_MODELS = {
     "motor": ("<mujoco><worldbody><body><joint name='j'/><geom size='.1'/></body>"
               "</worldbody><actuator><motor name='m' joint='j' ctrlrange='-1 1'/></actuator>"
               "<sensor><jointpos joint='j'/></sensor></mujoco>", "not a velocity actuator"),
+    "integrator": ("<mujoco><worldbody><body><joint name='j'/><geom size='.1'/></body>"
+                   "</worldbody><actuator><general joint='j' dyntype='integrator' "
+                   "gainprm='1' biastype='affine' biasprm='0 0 -1' ctrlrange='-1 1'/>"
+                   "</actuator><sensor><jointpos joint='j'/></sensor></mujoco>",
+                   "not a velocity actuator"),
     "malformed": ("<mujoco><worldbody>", "cannot read"),
 }
+
+
+def test_a_velocity_motor_may_filter_its_command():
+    character = filtered("jumper", 0.03)
+    assert character.actuators == sim_model.load("jumper").actuators
+    m = character.model
+    assert np.all(m.actuator_dyntype == mujoco.mjtDyn.mjDYN_FILTER)
+    assert np.allclose(m.actuator_dynprm[:, 0], 0.03)
 
 
 @pytest.mark.parametrize("case", sorted(BAD_MODELS))

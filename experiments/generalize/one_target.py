@@ -12,22 +12,32 @@ import numpy as np
 from emot.run import runner, targets
 from emot.sim.plain_loop import plain_loop
 from emot.sim.rollout import Trace
-from emot.tasks.base import TaskTrace
+from emot.tasks.base import Scenario, TaskTrace
 
 FIELDS = ("qpos", "qvel", "sensordata")
+
+
+def simulated(run: runner.Run, model: mujoco.MjModel,
+              control: Callable[[mujoco.MjModel], Callable[[mujoco.MjData], None]],
+              point: np.ndarray, steps: int, frame_every: int, control_interval: int
+              ) -> tuple[Scenario, dict[str, np.ndarray]]:
+    """The recorded frames of the control `control(model)` gives, `steps` physics steps long,
+    with `run.config.target_site` moved to `point` in `model` (changed in place) before the
+    control is built, and the scenario that names that target."""
+    scenario = targets.scenarios(point[None], run.config.target_site)[0]
+    for name, pos in scenario.site_pos.items():
+        model.site_pos[model.site(name).id] = pos
+    return scenario, plain_loop(model, control(model), steps, FIELDS, frame_every,
+                                control_interval)
 
 
 def judged(run: runner.Run, model: mujoco.MjModel,
            control: Callable[[mujoco.MjModel], Callable[[mujoco.MjData], None]],
            point: np.ndarray, steps: int, frame_every: int, control_interval: int
            ) -> tuple[bool, dict[str, float]]:
-    """`run.task`'s success and measures of the control `control(model)` gives, `steps`
-    physics steps long, with `run.config.target_site` moved to `point` in `model` (changed in
-    place) before the control is built."""
-    scenario = targets.scenarios(point[None], run.config.target_site)[0]
-    for name, pos in scenario.site_pos.items():
-        model.site_pos[model.site(name).id] = pos
-    frames = plain_loop(model, control(model), steps, FIELDS, frame_every, control_interval)
+    """`run.task`'s success and measures of `simulated`'s motion."""
+    scenario, frames = simulated(run, model, control, point, steps, frame_every,
+                                 control_interval)
     trace = Trace(frames["time"], {f: frames[f][None] for f in FIELDS},
                   np.zeros(1, np.int8), np.full(1, -1))
     measures = run.task.measure(TaskTrace(run.character, trace, (scenario,), 1))

@@ -2,7 +2,9 @@
 
 Contracts (DESIGN): terminals are the scalar channels of the `<sensor>` block, named `NAME` for
 a one-dimensional sensor and `NAME[i]` otherwise, preceded by `t` (simulation time); outputs
-are velocity actuators, in the order of the `<actuator>` block, clipped to their ctrlrange.
+are velocity actuators, in the order of the `<actuator>` block, clipped to their ctrlrange
+(a velocity actuator may low-pass its command first: `dyntype="filter"` or "filterexact", a
+servo's bandwidth; the command is still the target velocity).
 """
 
 from __future__ import annotations
@@ -152,6 +154,12 @@ def from_model(model: mujoco.MjModel, xml: str, origin: str, senses: Senses = No
     return Character(model, xml, tuple(channels), actuators, model.actuator_ctrlrange.copy())
 
 
+# a target velocity as given, or through a first-order filter (MuJoCo's `dynprm[0]`: its time
+# constant); other dynamics (integrator, muscle, user) would make the output something else
+VELOCITY_DYNAMICS = frozenset(int(d) for d in (
+    mujoco.mjtDyn.mjDYN_NONE, mujoco.mjtDyn.mjDYN_FILTER, mujoco.mjtDyn.mjDYN_FILTEREXACT))
+
+
 def _check_actuators(model: mujoco.MjModel, origin: str) -> None:
     if model.nu == 0:
         raise EmotError(f"{origin}: the model has no actuators; emot drives each joint with a "
@@ -161,11 +169,13 @@ def _check_actuators(model: mujoco.MjModel, origin: str) -> None:
         gain, bias = model.actuator_gainprm[i], model.actuator_biasprm[i]
         velocity = (model.actuator_gaintype[i] == mujoco.mjtGain.mjGAIN_FIXED
                     and model.actuator_biastype[i] == mujoco.mjtBias.mjBIAS_AFFINE
-                    and model.actuator_dyntype[i] == mujoco.mjtDyn.mjDYN_NONE
+                    and int(model.actuator_dyntype[i]) in VELOCITY_DYNAMICS
                     and bias[0] == 0 and bias[1] == 0 and bias[2] == -gain[0] and gain[0] > 0)
         if not velocity:
             raise EmotError(f"{origin}: actuator {name!r} is not a velocity actuator; emot's "
-                            "outputs are target velocities: use <velocity joint=... kv=...>")
+                            "outputs are target velocities: use <velocity joint=... kv=...> (or "
+                            "<general dyntype=\"filter\" ...> with a velocity servo's gain and "
+                            "bias, to low-pass the command)")
         if not model.actuator_ctrllimited[i]:
             raise EmotError(f"{origin}: actuator {name!r} has no ctrlrange; give it one "
                             "(the largest angular velocity the motor may demand)")
