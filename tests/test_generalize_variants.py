@@ -584,3 +584,67 @@ def test_the_hop_search_s_best_gait_is_animator_grade_on_13_held_out_targets() -
     assert best["animator_grade"] == 11 and best["hop"]["arm"] == pytest.approx(0.28, abs=0.005)
     held_out = hop_search.judged_on(hop_search.Hop(**best["hop"]), "held-out")
     assert (held_out["animator_grade"], held_out["within_5"]) == (13, 18)
+
+
+def test_the_filtered_variant_is_the_distance_model_with_its_commands_low_passed() -> None:
+    """jumper_round_distance_filter.xml moves, bit for bit, as jumper_round_distance.xml with
+    every motor given filter_probe's 20 ms filter (nothing else differs), the filter lags a
+    step command as a first-order filter does, and its task scores and senses as
+    jumper_round_head_distance.py's."""
+    import filter_probe
+
+    variant = mujoco.MjModel.from_xml_path(str(HERE / "variants"
+                                               / "jumper_round_distance_filter.xml"))
+    probe = filter_probe.filtered(HERE / "variants" / "jumper_round_distance.xml", 0.02)
+    controls = np.random.default_rng(8).uniform(-12, 12, (400, variant.nu))
+    for target in ((1.6, 0.0, 0.005), (-1.0, 1.2, 0.005)):
+        assert np.array_equal(_steps(variant, target, controls)[0],
+                              _steps(probe, target, controls)[0])
+    data = mujoco.MjData(variant)
+    data.ctrl[:] = 1.0
+    for _ in range(4):  # 20 ms of a unit step (1 - e^-1 of it exactly; MuJoCo's filter
+        mujoco.mj_step(variant, data)  # integrates by Euler steps of 5 ms: 1 - 0.75^4)
+    assert np.allclose(data.act, 1 - (1 - 0.005 / 0.02) ** 4)
+
+    sys.path.insert(0, str(HERE / "variants"))
+    import jumper_round_head_distance
+    import jumper_round_head_distance_filter as filtered_task
+
+    from emot.tasks.base import Context
+
+    assert filtered_task.SENSES == jumper_round_head_distance.SENSES
+    assert filtered_task.TASK.character == "jumper_round_distance_filter.xml"
+    for generation in (1, 25, 50):
+        c = Context(generation, 50)
+        assert np.array_equal(filtered_task.score(STRUCK_AND_NOT, c),
+                              jumper_round_head_distance.score(STRUCK_AND_NOT, c))
+
+
+def test_the_sinking_reading_finds_hand_hop_s_one_deep_frame() -> None:
+    """sinking_reading.py on hand_hop's gait at held-out target 0 (RESULTS: sinking its only
+    failed check): one frame deeper than 1 cm, the first after a flight; and its run count."""
+    import hand_hop
+    import sinking_reading
+
+    assert sinking_reading.longest_run(np.array([0, 1, 1, 0, 1, 1, 1, 0], bool)) == 3
+    assert sinking_reading.longest_run(np.zeros(4, bool)) == 0
+    run, hop = hand_hop.built("round"), sinking_reading.gait("hand")
+    model = mujoco.MjModel.from_xml_string(run.character.xml)
+    r = sinking_reading.read(run, model, hop.control, hand_hop.points(run, "held-out")[0],
+                             round(run.duration / model.opt.timestep), run.sim.frame_every,
+                             run.sim.control_interval, hop.cycle)
+    assert r["failing"] == ["penetration"] and 0.01 < r["penetration"] < 0.012
+    assert (r["deep_frames"], r["longest"], r["frames_since_flight"]) == (1, 1, 1)
+    assert r["flight"] > 0.1 and r["into_cycle"] < 0.1
+
+
+def test_with_its_filter_chosen_on_training_the_search_s_gait_reaches_17_held_out() -> None:
+    """RESULTS.md's filter probe: of the filters tried, 10 ms gives the search's best gait the
+    most training targets animator-grade (13 of 16), and on the held-out ones 17 of 20."""
+    import filter_probe
+
+    training = {tau: filter_probe.probe_gait("search", tau, "training")["animator_grade"]
+                for tau in (0.0, 0.01, 0.02, 0.04)}
+    assert training == {0.0: 11, 0.01: 13, 0.02: 10, 0.04: 10}
+    held_out = filter_probe.probe_gait("search", 0.01, "held-out")
+    assert (held_out["animator_grade"], held_out["of"]) == (17, 20)
