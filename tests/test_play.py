@@ -121,6 +121,26 @@ def test_play_command_writes_and_never_overwrites_without_force(tmp_path):
     assert (folder / "play.html").stat().st_size > 3_000_000  # the wasm is inside
 
 
+def test_the_page_starts_where_the_recorded_scenario_did(tmp_path):
+    """A run over several targets records its first scenario with the target moved (and a
+    perturbed start may move the pose): the page starts that motion, not the model's."""
+    folder = tmp_path / "run"
+    shutil.copytree(RUN, folder)
+    model = play.mujoco.MjModel.from_xml_path(str(folder / "model.xml"))
+    recorded = simulate(folder)  # as runner.write_trajectory writes it, the target moved
+    recorded["site_pos"] = np.array(model.site_pos)
+    recorded["site_pos"][model.site("target").id] = (-0.7, 1.1, 0.005)
+    recorded["qpos"][0, 2] += 0.01  # a start a centimetre higher
+    np.savez(folder / "trajectory.npz", **recorded,
+             site_names=np.array([model.site(i).name for i in range(model.nsite)]))
+    data = play.page_data(folder)["recorded"]
+    assert np.array_equal(np.reshape(data["site_pos"], (-1, 3)), recorded["site_pos"])
+    assert np.array_equal(data["start_qpos"], recorded["qpos"][0])
+    page = play.render(folder)
+    assert "model.site_pos.set(DATA.recorded.site_pos)" in page
+    assert "data.qpos.set(DATA.recorded.start_qpos)" in page
+
+
 def test_a_push_moves_the_character(page):
     pg, errors, _, _ = page
 

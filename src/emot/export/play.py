@@ -62,8 +62,12 @@ def page_data(run: Path) -> dict[str, Any]:
     if (run / "trajectory.npz").exists():
         traj = Trajectory.load(run)
         frames = traj.sample(10)
+        # where the recorded scenario put the sites (a run over several targets moves the
+        # target) and its start pose: the page starts the motion the run recorded
         recorded = {"time": np.round(traj.time[frames], 4).tolist(),
-                    "root": np.round(traj.xpos[frames, root], 5).tolist()}
+                    "root": np.round(traj.xpos[frames, root], 5).tolist(),
+                    "site_pos": traj.model.site_pos.ravel().tolist(),
+                    "start_qpos": traj.qpos[0].tolist()}
     site = "target" if _has_site(model, "target") else None
     return {
         "xml": wasm_model(xml),
