@@ -62,39 +62,28 @@ class Hop:
     ramp: float = 0.0  # s: the push's command rises from -A to +A over this long
     back: float = 1.0  # the rest of the cycle drives the knee at -back * A
     arm: float = 0.0  # rad: the upper arm (k2) is held here while the lamp hops, at 0 after
-    settle: float | None = None  # m/s: a cycle starts only once the base touches the ground
-    # and falls slower than this (None: on the clock, every `cycle` s)
 
     def control(self, model: mujoco.MjModel) -> Callable[[mujoco.MjData], None]:
         """A control for plain_loop (it keeps the cycle's decision between calls)."""
         sensor = int(model.sensor("target").adr[0])
         joints = [int(model.joint(n).qposadr[0]) for n in ("k1", "k2", "k3")]
-        decided = {"cycle": -1, "amplitude": 0.0, "start": -np.inf}
-        ground = int(model.sensor("ground").adr[0])
+        decided = {"cycle": -1, "amplitude": 0.0}
 
         def control(data: mujoco.MjData) -> None:
             target = data.sensordata[sensor:sensor + 3]
             flat = abs(target[2] - RESTING_HEIGHT) < self.flat
             bearing = command("turn", self.gain, target)
             data.ctrl[0] = np.clip(bearing, -6, 6) if flat else 0.0
-            if self.settle is None:
-                cycle, start = int(data.time // self.cycle), None
-            else:  # a new cycle once the last is over and the base has landed
-                settled = (data.sensordata[ground] > 0
-                           and abs(data.qvel[2]) < self.settle
-                           and data.time - decided["start"] >= self.cycle)
-                cycle, start = decided["cycle"] + settled, data.time
+            cycle = int(data.time // self.cycle)
             if cycle != decided["cycle"]:
                 go = (flat and target[0] > self.stop
                       and abs(target[1]) < max(self.ahead * target[0], self.side))
                 amplitude = np.clip(6 + target[0] * self.per_metre, self.low, self.high)
-                decided.update(cycle=cycle, amplitude=float(amplitude) if go else 0.0,
-                               start=start)
+                decided.update(cycle=cycle, amplitude=float(amplitude) if go else 0.0)
             hold = [-5.0 * data.qpos[j] for j in joints]
             a = decided["amplitude"]
             if a:
-                into = (data.time % self.cycle if self.settle is None
-                        else data.time - decided["start"])
+                into = data.time % self.cycle
                 rise = min(1.0, into / self.ramp) if self.ramp else 1.0
                 hold[0] = (a * (2 * rise - 1) if into < self.push_share * self.cycle
                            else -self.back * a)
