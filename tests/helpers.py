@@ -7,8 +7,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import mujoco
 import pytest
 
+from emot.sim import model as sim_model
 from emot.sim.model import character_path
 
 STAND_TASK = ("from emot import Task\n"
@@ -16,6 +18,16 @@ STAND_TASK = ("from emot import Task\n"
               "    return {'tilt': abs(1 - trace.sensor('base_up')[:, -1, 2])}\n"
               "TASK = Task(name='stand', character='{character}', measure=measure, "
               "duration=0.3)\n")
+
+
+def filtered(name: str, tau: float = 0.02) -> sim_model.Character:
+    """A packaged character with every motor's command low-passed (a servo's bandwidth)."""
+    spec = sim_model.load_spec(name)
+    for actuator in spec.actuators:
+        actuator.dyntype = mujoco.mjtDyn.mjDYN_FILTER
+        actuator.dynprm[0] = tau
+        actuator.actearly = True
+    return sim_model.compile_spec(spec, f"{name}, filtered")
 
 
 def own_character(folder: Path, task_file: str = "stand.py", character: str = "lamp.xml",

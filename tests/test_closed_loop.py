@@ -14,10 +14,11 @@ from emot.gep.karva import compile_population
 from emot.run import program_loop as native
 from emot.run.measure import Simulation, simulate
 from emot.sim import closed_loop, hooks, layout
-from emot.sim.model import compile_spec, load, load_spec
+from emot.sim.model import load
 from emot.sim.rollout import Recording
 from emot.tasks.base import Scenario
 from emot.tasks.loader import load_task
+from helpers import filtered
 
 ALL = Recording(("sensordata", "qpos", "qvel", "xpos", "xquat"), 1)
 
@@ -68,11 +69,7 @@ def test_native_equals_the_python_loop(name, interval, every, reruns):
 
 
 def test_native_equals_the_python_loop_with_filtered_motors(reruns):
-    spec = load_spec("jumper")
-    for actuator in spec.actuators:  # the motors carry a state of their own (act)
-        actuator.dyntype, actuator.actearly = mujoco.mjtDyn.mjDYN_FILTER, True
-        actuator.dynprm[0] = 0.02
-    character = compile_spec(spec, "jumper, filtered")
+    character = filtered("jumper")  # the motors carry a state of their own (act)
     programs = programs_for(character, 40, seed=6)
     fast = native.rollout_programs(character, programs, 300, ALL, 2, 2)
     assert reruns == []

@@ -12,6 +12,7 @@ from emot.gep.karva import compile_population
 from emot.sim import model as sim_model
 from emot.sim.plain_loop import plain_loop, policy_control
 from emot.sim.rollout import NONFINITE_OUTPUT, OK, UNSTABLE, Recording, rollout
+from helpers import filtered
 
 FUNCTIONS = ("add", "sub", "mul", "div", "ifneg")
 
@@ -24,16 +25,6 @@ def jumper():
 @pytest.fixture(scope="module")
 def madzia():
     return sim_model.load("madzia")
-
-
-def filtered(name: str, tau: float = 0.02) -> sim_model.Character:
-    """A packaged character with every motor's command low-passed (a servo's bandwidth)."""
-    spec = sim_model.load_spec(name)
-    for actuator in spec.actuators:
-        actuator.dyntype = mujoco.mjtDyn.mjDYN_FILTER
-        actuator.dynprm[0] = tau
-        actuator.actearly = True
-    return sim_model.compile_spec(spec, f"{name}, filtered")
 
 
 def test_jumper_is_the_papers(jumper):
@@ -81,6 +72,7 @@ def test_batch_equals_plain_loop_driven_by_the_reference(jumper, filter_commands
     programs = compile_population(spec, pop)
     trace = rollout(jumper, lambda x, out: evaluate_each(programs, x, out), 4, 150,
                     Recording(("qpos", "qvel", "sensordata")), nthread=2)
+    assert np.any(trace.status == OK)  # something is compared
     for i in range(4):
         def policy(x, i=i):
             return np.array([reference.evaluate_gene(spec, list(pop.genes[i, g]), list(x),
