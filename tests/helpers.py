@@ -7,11 +7,9 @@ import subprocess
 import sys
 from pathlib import Path
 
-import mujoco
 import pytest
 
 from emot.sim import model as sim_model
-from emot.sim.model import character_path
 
 STAND_TASK = ("from emot import Task\n"
               "def measure(trace):\n"
@@ -22,12 +20,8 @@ STAND_TASK = ("from emot import Task\n"
 
 def filtered(name: str, tau: float = 0.02) -> sim_model.Character:
     """A packaged character with every motor's command low-passed (a servo's bandwidth)."""
-    spec = sim_model.load_spec(name)
-    for actuator in spec.actuators:
-        actuator.dyntype = mujoco.mjtDyn.mjDYN_FILTER
-        actuator.dynprm[0] = tau
-        actuator.actearly = True
-    return sim_model.compile_spec(spec, f"{name}, filtered")
+    return sim_model.compile_spec(sim_model.low_pass(sim_model.load_spec(name), tau),
+                                  f"{name}, filtered")
 
 
 def own_character(folder: Path, task_file: str = "stand.py", character: str = "lamp.xml",
@@ -35,7 +29,7 @@ def own_character(folder: Path, task_file: str = "stand.py", character: str = "l
     """A copy of the Jumper as the user's own MJCF (or `xml`) and a task file naming
     `character`: (character path, task path)."""
     model = folder / "lamp.xml"
-    model.write_text(character_path("jumper").read_text() if xml is None else xml)
+    model.write_text(sim_model.character_path("jumper").read_text() if xml is None else xml)
     task = folder / task_file
     task.write_text(STAND_TASK.replace("{character}", character))
     return model, task

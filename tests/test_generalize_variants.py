@@ -602,8 +602,8 @@ def test_the_filtered_variant_is_the_distance_model_with_its_commands_low_passed
                               _steps(probe, target, controls)[0])
     data = mujoco.MjData(variant)
     data.ctrl[:] = 1.0
-    for _ in range(4):  # 20 ms of a unit step (1 - e^-1 of it exactly; MuJoCo's filter
-        mujoco.mj_step(variant, data)  # integrates by Euler steps of 5 ms: 1 - 0.75^4)
+    for _ in range(4):  # 20 ms of a unit step: a true 20 ms filter reaches 1 - e^-1 = 0.632,
+        mujoco.mj_step(variant, data)  # MuJoCo's Euler steps of 5 ms 1 - 0.75^4 = 0.684
     assert np.allclose(data.act, 1 - (1 - 0.005 / 0.02) ** 4)
 
     sys.path.insert(0, str(HERE / "variants"))

@@ -6,6 +6,7 @@ The fixture is the best of experiments/quality's Jumper seed 8 (Table 2, animato
 
 from __future__ import annotations
 
+import json
 import re
 import shutil
 import subprocess
@@ -121,24 +122,43 @@ def test_play_command_writes_and_never_overwrites_without_force(tmp_path):
     assert (folder / "play.html").stat().st_size > 3_000_000  # the wasm is inside
 
 
-def test_the_page_starts_where_the_recorded_scenario_did(tmp_path):
-    """A run over several targets records its first scenario with the target moved (and a
-    perturbed start may move the pose): the page starts that motion, not the model's."""
+def test_the_page_starts_where_the_recorded_scenario_did(tmp_path, page):
+    """A run over several targets (or from perturbed starts) lists its scenarios in best.json
+    and records the first: the page moves the target there, draws its marker there and starts
+    from that pose, and its live motion is the Python replay's (emot replay's semantics)."""
     folder = tmp_path / "run"
     shutil.copytree(RUN, folder)
+    best = json.loads((folder / "best.json").read_text())
     model = play.mujoco.MjModel.from_xml_path(str(folder / "model.xml"))
-    recorded = simulate(folder)  # as runner.write_trajectory writes it, the target moved
-    recorded["site_pos"] = np.array(model.site_pos)
-    recorded["site_pos"][model.site("target").id] = (-0.7, 1.1, 0.005)
-    recorded["qpos"][0, 2] += 0.01  # a start a centimetre higher
-    np.savez(folder / "trajectory.npz", **recorded,
-             site_names=np.array([model.site(i).name for i in range(model.nsite)]))
-    data = play.page_data(folder)["recorded"]
-    assert np.array_equal(np.reshape(data["site_pos"], (-1, 3)), recorded["site_pos"])
-    assert np.array_equal(data["start_qpos"], recorded["qpos"][0])
-    page = play.render(folder)
-    assert "model.site_pos.set(DATA.recorded.site_pos)" in page
-    assert "data.qpos.set(DATA.recorded.start_qpos)" in page
+    z = float(model.site_pos[model.site("target").id][2])
+    qpos = play.mujoco.MjData(model).qpos.copy()
+    qpos[2] += 0.01  # a start a centimetre higher
+    best["fitness"]["scenarios"] = [{"site_pos": {"target": [-0.7, 1.1, z]},
+                                     "start_qpos": qpos.tolist()}]
+    (folder / "best.json").write_text(json.dumps(best))
+    python = simulate(folder)  # the scenario best.json lists, in plain MuJoCo
+    data = play.page_data(folder)
+    assert data["start"]["qpos"] == qpos.tolist()
+    marker = next(s for s in data["shapes"] if s["name"] == "target")
+    assert marker["pos"] == (-0.7, 1.1, z)
+    pg = page[0].context.browser.new_page()  # the module's browser: one Playwright a thread
+    errors = []
+    pg.on("pageerror", lambda e: errors.append(str(e)))
+    pg.goto(play.write(folder).as_uri())
+    pg.wait_for_function("window.emotPlay !== undefined", timeout=120_000)
+    pg.evaluate("window.emotPlay.pause()")
+    pg.evaluate("window.emotPlay.reset()")
+    assert pg.evaluate("window.emotPlay.site()") == [-0.7, 1.1, z]
+    assert pg.evaluate("window.emotPlay.marker()") == [-0.7, 1.1, z]
+    live = [pg.evaluate("window.emotPlay.root()")]
+    for _ in range(10):  # the first second, in steps of 0.1 s
+        pg.evaluate("window.emotPlay.advance(0.1)")
+        live.append(pg.evaluate("window.emotPlay.root()"))
+    pg.close()
+    assert errors == []
+    at = np.searchsorted(python["time"], np.arange(11) * 0.1 - 1e-9)
+    # measured: 1e-12 m (MuJoCo 3.x wasm vs 4.0.1 before the hop's chaos parts them)
+    assert np.max(np.abs(np.array(live) - python["xpos"][at, 1])) < 1e-6
 
 
 def test_a_push_moves_the_character(page):

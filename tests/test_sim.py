@@ -73,6 +73,11 @@ def test_batch_equals_plain_loop_driven_by_the_reference(jumper, filter_commands
     trace = rollout(jumper, lambda x, out: evaluate_each(programs, x, out), 4, 150,
                     Recording(("qpos", "qvel", "sensordata")), nthread=2)
     assert np.any(trace.status == OK)  # something is compared
+    if filter_commands:  # and the filter acts: the motion is not the unfiltered one
+        plain = rollout(sim_model.load("jumper"), lambda x, out: evaluate_each(programs, x, out),
+                        4, 150, Recording(("qpos",)), nthread=2)
+        ok = (trace.status == OK) & (plain.status == OK)
+        assert np.any(ok) and not np.array_equal(trace["qpos"][ok], plain["qpos"][ok])
     for i in range(4):
         def policy(x, i=i):
             return np.array([reference.evaluate_gene(spec, list(pop.genes[i, g]), list(x),
@@ -126,6 +131,11 @@ def test_time_advances_by_the_timestep(jumper):
     assert np.allclose(trace.time, np.arange(11) * 10 * jumper.model.opt.timestep)
 
 
+# a one-joint model whose one actuator is a velocity servo with the attributes given
+SERVO = ("<mujoco><worldbody><body><joint name='j'/><geom size='.1'/></body></worldbody>"
+         "<actuator><general joint='j' {} gainprm='1' biastype='affine' biasprm='0 0 -1' "
+         "ctrlrange='-1 1'/></actuator><sensor><jointpos joint='j'/></sensor></mujoco>")
+
 BAD_MODELS = {
     "no actuators": ("<mujoco><worldbody><body><joint/><geom size='.1'/></body></worldbody>"
                      "<sensor><jointpos joint='j'/></sensor></mujoco>", "cannot compile"),
@@ -138,11 +148,14 @@ BAD_MODELS = {
     "motor": ("<mujoco><worldbody><body><joint name='j'/><geom size='.1'/></body>"
               "</worldbody><actuator><motor name='m' joint='j' ctrlrange='-1 1'/></actuator>"
               "<sensor><jointpos joint='j'/></sensor></mujoco>", "not a velocity actuator"),
-    "integrator": ("<mujoco><worldbody><body><joint name='j'/><geom size='.1'/></body>"
-                   "</worldbody><actuator><general joint='j' dyntype='integrator' "
-                   "gainprm='1' biastype='affine' biasprm='0 0 -1' ctrlrange='-1 1'/>"
-                   "</actuator><sensor><jointpos joint='j'/></sensor></mujoco>",
-                   "not a velocity actuator"),
+    "integrator": (SERVO.format("dyntype='integrator'"), "dyntype is integrator"),
+    "filter faster than a step": (SERVO.format("dyntype='filter' dynprm='0.001'"),
+                                  "below the timestep 0.002 s"),
+    "filterexact of no time": (SERVO.format("dyntype='filterexact' dynprm='0'"),
+                               "must be above 0"),
+    "actrange inside ctrlrange": (SERVO.format("dyntype='filterexact' dynprm='0.02' "
+                                               "actlimited='true' actrange='-0.5 0.5'"),
+                                  "clips the filtered command"),
     "malformed": ("<mujoco><worldbody>", "cannot read"),
 }
 
@@ -153,6 +166,19 @@ def test_a_velocity_motor_may_filter_its_command():
     m = character.model
     assert np.all(m.actuator_dyntype == mujoco.mjtDyn.mjDYN_FILTER)
     assert np.allclose(m.actuator_dynprm[:, 0], 0.03)
+
+
+@pytest.mark.parametrize("dyntype", ["filter", "filterexact"])
+def test_a_filtered_motor_loads_from_the_users_mjcf(tmp_path, dyntype):
+    """As the README writes one: the filter, its time constant and actearly survive into the
+    character's model text (which a run saves as model.xml)."""
+    path = tmp_path / "servo.xml"
+    path.write_text(SERVO.format(f"dyntype='{dyntype}' dynprm='0.02' actearly='true'"))
+    character = sim_model.load(path)
+    again = mujoco.MjModel.from_xml_string(character.xml)
+    for m in (character.model, again):
+        assert mujoco.mjtDyn(int(m.actuator_dyntype[0])).name == f"mjDYN_{dyntype.upper()}"
+        assert m.actuator_dynprm[0, 0] == 0.02 and m.actuator_actearly[0]
 
 
 @pytest.mark.parametrize("case", sorted(BAD_MODELS))

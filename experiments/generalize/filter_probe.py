@@ -37,22 +37,17 @@ from one_target import judged
 
 from emot.export import controller
 from emot.run import targets
+from emot.sim.model import low_pass
 
 HERE = Path(__file__).resolve().parent
 
 
 def filtered(xml: Path | str, tau: float) -> mujoco.MjModel:
-    """The model in `xml` (a file, or MJCF text) with every actuator's command low-passed
-    (tau s; 0: as is)."""
+    """The model in `xml` (a Path: a file; a str: MJCF text) with every actuator's command
+    low-passed (tau s; 0: as is)."""
     spec = (mujoco.MjSpec.from_file(str(xml)) if isinstance(xml, Path)
             else mujoco.MjSpec.from_string(xml))
-    if tau <= 0:
-        return spec.compile()
-    for actuator in spec.actuators:
-        actuator.dyntype = mujoco.mjtDyn.mjDYN_FILTER
-        actuator.dynprm[0] = tau
-        actuator.actearly = True
-    return spec.compile()
+    return (low_pass(spec, tau) if tau > 0 else spec).compile()
 
 
 def probe(folder: Path, tau: float) -> dict:

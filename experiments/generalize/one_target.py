@@ -36,10 +36,15 @@ def judged(run: runner.Run, model: mujoco.MjModel,
            point: np.ndarray, steps: int, frame_every: int, control_interval: int
            ) -> tuple[bool, dict[str, float]]:
     """`run.task`'s success and measures of `simulated`'s motion."""
-    scenario, frames = simulated(run, model, control, point, steps, frame_every,
-                                 control_interval)
+    one = measured(run, *simulated(run, model, control, point, steps, frame_every,
+                                   control_interval))
+    return bool(np.all(run.task.success(one))), {k: float(v[0]) for k, v in one.items()}
+
+
+def measured(run: runner.Run, scenario: Scenario, frames: dict[str, np.ndarray]
+             ) -> dict[str, np.ndarray]:
+    """`run.task`'s measures (each an array of one) of one simulation's recorded frames."""
     trace = Trace(frames["time"], {f: frames[f][None] for f in FIELDS},
                   np.zeros(1, np.int8), np.full(1, -1))
     measures = run.task.measure(TaskTrace(run.character, trace, (scenario,), 1))
-    one = {k: np.asarray(v, np.float64).reshape(1) for k, v in measures.items()}
-    return bool(np.all(run.task.success(one))), {k: float(v[0]) for k, v in one.items()}
+    return {k: np.asarray(v, np.float64).reshape(1) for k, v in measures.items()}

@@ -31,12 +31,10 @@ import pinned_bearing
 from failures import failed_checks
 from hand_hop import HERE, Hop, built, points
 from hop_search import best_of
-from one_target import simulated
+from one_target import measured, simulated
 
 from emot.export import controller
 from emot.run import runner, targets
-from emot.sim.rollout import Trace
-from emot.tasks.base import TaskTrace
 
 BOUND = 0.01  # m: DESIGN's sinking bound
 FRAMES_IN_A_ROW = (2, 3)
@@ -65,10 +63,7 @@ def read(run: runner.Run, model: mujoco.MjModel, control: Control, point: np.nda
     gait's period, to place the deepest frame in it)."""
     scenario, frames = simulated(run, model, control, point, steps, frame_every,
                                  control_interval)
-    trace = Trace(frames["time"], {f: frames[f][None] for f in frames if f != "time"},
-                  np.zeros(1, np.int8), np.full(1, -1))
-    measures = run.task.measure(TaskTrace(run.character, trace, (scenario,), 1))
-    m = {k: float(np.asarray(v).reshape(-1)[0]) for k, v in measures.items()}
+    m = {k: float(v[0]) for k, v in measured(run, scenario, frames).items()}
     adr = int(model.sensor("ground").adr[0])
     found, dist = frames["sensordata"][:, adr], frames["sensordata"][:, adr + 1]
     depth = np.where(found > 0, np.maximum(-dist, 0.0), 0.0)
@@ -79,7 +74,7 @@ def read(run: runner.Run, model: mujoco.MjModel, control: Control, point: np.nda
         flight += 1
     at = float(frames["time"][deepest])
     return {"failing": failed_checks(m), "penetration": m["penetration"],
-            "deep_frames": int(np.sum(depth > BOUND)), "longest": longest_run(depth > BOUND),
+            "deep_frames": int(np.sum(depth >= BOUND)), "longest": longest_run(depth >= BOUND),
             "at": at, "into_cycle": None if cycle is None else at % cycle,
             "frames_since_flight": int(deepest - off[-1]) if off.size else -1,
             "flight": flight * float(frames["time"][1] - frames["time"][0])}
@@ -87,8 +82,7 @@ def read(run: runner.Run, model: mujoco.MjModel, control: Control, point: np.nda
 
 def read_gait(name: str, which: str) -> list[dict]:
     run, hop = built("round"), gait(name)
-    model = mujoco.MjModel.from_xml_string(run.character.xml)
-    steps = round(run.duration / model.opt.timestep)
+    steps = round(run.duration / run.character.model.opt.timestep)
     return [read(run, mujoco.MjModel.from_xml_string(run.character.xml), hop.control, p,
                  steps, run.sim.frame_every, run.sim.control_interval, hop.cycle)
             for p in points(run, which)]
@@ -111,10 +105,12 @@ def read_run(folder: Path) -> list[dict]:
 def describe(i: int, r: dict) -> str:
     when = ("" if r["into_cycle"] is None else f"{1000 * r['into_cycle']:.0f} ms into the "
             "cycle, ")
+    landed = ("never off the ground before it" if r["frames_since_flight"] < 0 else
+              f"{r['frames_since_flight']} frames after {1000 * r['flight']:.0f} ms off the "
+              "ground")
     return (f"{i:2d} sinking {100 * r['penetration']:.2f} cm, deeper than 1 cm on "
             f"{r['deep_frames']} frames (longest run {r['longest']}), deepest at {r['at']:.2f}"
-            f" s ({when}{r['frames_since_flight']} frames after {1000 * r['flight']:.0f} ms "
-            f"off the ground); fails {', '.join(r['failing']) or 'nothing'}")
+            f" s ({when}{landed}); fails {', '.join(r['failing']) or 'nothing'}")
 
 
 def summary(name: str, rows: list[dict]) -> str:

@@ -22,7 +22,7 @@ import mujoco
 import numpy as np
 
 from emot.errors import EmotError
-from emot.export import controller
+from emot.export import controller, replay
 from emot.export.files import replacing
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory
@@ -41,7 +41,9 @@ def wasm_model(xml: str) -> str:
 
 def page_data(run: Path) -> dict[str, Any]:
     """What the page needs: the model text, terminals, genes as postfix programs, the
-    shapes to draw, the target site, and the recorded root path to compare with."""
+    shapes to draw, the target site, where the first scenario best.json lists puts the
+    sites and the start pose (a run over several targets moves the target), and the
+    recorded root path to compare with."""
     run = Path(run)
     best = controller.read(run / "best.json")
     xml = (run / best.get("model", "model.xml")).read_text()
@@ -56,18 +58,15 @@ def page_data(run: Path) -> dict[str, Any]:
                       "index": int(ctl._actuator(model, gene["actuator"])),
                       "clip": ctl.clip[gene["actuator"]],
                       "program": [_instruction(ins, slot) for ins in program]})
+    start = _first_scenario(run, best, model)  # moves model's sites: drawn where they are
     drawn = shapes(model) + sites(model)
     root = next((b for b in range(1, model.nbody) if model.body_parentid[b] == 0), 1)
     recorded = None
     if (run / "trajectory.npz").exists():
         traj = Trajectory.load(run)
         frames = traj.sample(10)
-        # where the recorded scenario put the sites (a run over several targets moves the
-        # target) and its start pose: the page starts the motion the run recorded
         recorded = {"time": np.round(traj.time[frames], 4).tolist(),
-                    "root": np.round(traj.xpos[frames, root], 5).tolist(),
-                    "site_pos": traj.model.site_pos.ravel().tolist(),
-                    "start_qpos": traj.qpos[0].tolist()}
+                    "root": np.round(traj.xpos[frames, root], 5).tolist()}
     site = "target" if _has_site(model, "target") else None
     return {
         "xml": wasm_model(xml),
@@ -82,9 +81,21 @@ def page_data(run: Path) -> dict[str, Any]:
         "root": root,
         "site": site,
         "site_id": -1 if site is None else int(model.site(site).id),
+        "start": start,
         "recorded": recorded,  # the run's own root path at 10 frames/s, to compare with
         "python_mujoco": mujoco.__version__,
     }
+
+
+def _first_scenario(run: Path, best: dict[str, Any], model: mujoco.MjModel
+                    ) -> dict[str, Any]:
+    """Put `model`'s sites where best.json's first scenario puts them, and return them with
+    that scenario's start pose (None: the model's own): the page starts the motion the run
+    recorded as its trajectory.npz, not one at the model's default target."""
+    replay.place_sites(model, best, 0, run / "best.json")
+    qpos = replay.start_qpos(best, 0, model.nq)
+    return {"site_pos": model.site_pos.ravel().tolist(),
+            "qpos": None if qpos is None else qpos.tolist()}
 
 
 def _instruction(ins: tuple, slot: dict[str, int]) -> list:

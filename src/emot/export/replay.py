@@ -32,13 +32,7 @@ def simulate(run: Path, scenario: int = 0) -> dict[str, np.ndarray]:
         model = mujoco.MjModel.from_xml_path(str(path))
     except ValueError as exc:
         raise EmotError(f"{path}: {' '.join(str(exc).split())}") from None
-    listed = scenarios(content)
-    for name, pos in listed[scenario].items():
-        try:
-            model.site_pos[model.site(name).id] = pos
-        except KeyError:
-            raise EmotError(f"{run / 'best.json'}: scenario {scenario} moves site {name!r}, "
-                            "which the model does not have") from None
+    place_sites(model, content, scenario, run / "best.json")
     ctl = controller.PortableController(content, model)
     steps = round(content["duration"] / content["timestep"])
     frames = steps // int(content.get("frame_every", 1)) + 1
@@ -51,6 +45,17 @@ def simulate(run: Path, scenario: int = 0) -> dict[str, np.ndarray]:
                       ("qpos", "qvel", "xpos", "xquat", "sensordata"),
                       int(content.get("frame_every", 1)), int(content["control_interval"]),
                       start_qpos(content, scenario, model.nq))
+
+
+def place_sites(model: mujoco.MjModel, content: dict, scenario: int, origin: Path) -> None:
+    """Move `model`'s sites where best.json's `scenario` puts them (`origin`: the file, for
+    the error)."""
+    for name, pos in scenarios(content)[scenario].items():
+        try:
+            model.site_pos[model.site(name).id] = pos
+        except KeyError:
+            raise EmotError(f"{origin}: scenario {scenario} moves site {name!r}, which the "
+                            "model does not have") from None
 
 
 def _listed(content: dict) -> list | None:

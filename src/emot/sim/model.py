@@ -97,6 +97,17 @@ def load_spec(source: str | Path) -> mujoco.MjSpec:
         raise EmotError(f"{path}: MuJoCo cannot read it: {_one_line(exc)}") from None
 
 
+def low_pass(spec: mujoco.MjSpec, tau: float) -> mujoco.MjSpec:
+    """`spec` with every actuator's command passed through MuJoCo's first-order filter of
+    time constant `tau` s (dyntype filter, actearly: a step's force uses that step's filtered
+    command), as a servo's bandwidth does; edited in place and returned."""
+    for actuator in spec.actuators:
+        actuator.dyntype = mujoco.mjtDyn.mjDYN_FILTER
+        actuator.dynprm[0] = tau
+        actuator.actearly = True
+    return spec
+
+
 Senses = tuple[str, ...] | None  # sensor names that are terminals; None: all of them
 
 
@@ -156,8 +167,41 @@ def from_model(model: mujoco.MjModel, xml: str, origin: str, senses: Senses = No
 
 # a target velocity as given, or through a first-order filter (MuJoCo's `dynprm[0]`: its time
 # constant); other dynamics (integrator, muscle, user) would make the output something else
-VELOCITY_DYNAMICS = frozenset(int(d) for d in (
-    mujoco.mjtDyn.mjDYN_NONE, mujoco.mjtDyn.mjDYN_FILTER, mujoco.mjtDyn.mjDYN_FILTEREXACT))
+VELOCITY_DYNAMICS = {int(mujoco.mjtDyn.mjDYN_NONE): "none", int(mujoco.mjtDyn.mjDYN_FILTER):
+                     "filter", int(mujoco.mjtDyn.mjDYN_FILTEREXACT): "filterexact"}
+
+
+def _velocity_servo(model: mujoco.MjModel, i: int) -> bool:
+    """A fixed gain kv and the affine bias -kv * velocity: force = kv * (command - velocity)."""
+    gain, bias = model.actuator_gainprm[i], model.actuator_biasprm[i]
+    return bool(model.actuator_gaintype[i] == mujoco.mjtGain.mjGAIN_FIXED
+                and model.actuator_biastype[i] == mujoco.mjtBias.mjBIAS_AFFINE
+                and bias[0] == 0 and bias[1] == 0 and bias[2] == -gain[0] and gain[0] > 0)
+
+
+def _dynamics_error(model: mujoco.MjModel, i: int) -> str | None:
+    """Why actuator i's command dynamics would not leave its output a target velocity (None:
+    they do)."""
+    kind = VELOCITY_DYNAMICS.get(int(model.actuator_dyntype[i]))
+    if kind is None:
+        dyn = mujoco.mjtDyn(int(model.actuator_dyntype[i])).name.removeprefix("mjDYN_").lower()
+        return (f"its dyntype is {dyn}; emot's outputs are target velocities: give it none, "
+                "filter or filterexact")
+    tau, dt = float(model.actuator_dynprm[i][0]), float(model.opt.timestep)
+    # MuJoCo's filter is an Euler step: past tau < timestep it overshoots, past tau < timestep
+    # / 2 it diverges; filterexact is exact for any tau > 0
+    if kind == "filter" and tau < dt:
+        return (f"its filter's time constant dynprm={tau:g} s is below the timestep {dt:g} s "
+                "(MuJoCo's Euler filter overshoots there); raise it or use dyntype=\"filterexact\"")
+    if kind == "filterexact" and tau <= 0:
+        return f"its filter's time constant dynprm={tau:g} s must be above 0"
+    if kind != "none" and model.actuator_actlimited[i]:
+        lo, hi = model.actuator_actrange[i]
+        clo, chi = model.actuator_ctrlrange[i]
+        if lo > clo or hi < chi:
+            return (f"its actrange [{lo:g}, {hi:g}] clips the filtered command inside its "
+                    f"ctrlrange [{clo:g}, {chi:g}]; widen actrange or drop actlimited")
+    return None
 
 
 def _check_actuators(model: mujoco.MjModel, origin: str) -> None:
@@ -166,16 +210,14 @@ def _check_actuators(model: mujoco.MjModel, origin: str) -> None:
                         "<velocity> actuator (one gene per actuator)")
     for i in range(model.nu):
         name = model.actuator(i).name or f"actuator{i}"
-        gain, bias = model.actuator_gainprm[i], model.actuator_biasprm[i]
-        velocity = (model.actuator_gaintype[i] == mujoco.mjtGain.mjGAIN_FIXED
-                    and model.actuator_biastype[i] == mujoco.mjtBias.mjBIAS_AFFINE
-                    and int(model.actuator_dyntype[i]) in VELOCITY_DYNAMICS
-                    and bias[0] == 0 and bias[1] == 0 and bias[2] == -gain[0] and gain[0] > 0)
-        if not velocity:
+        if not _velocity_servo(model, i):
             raise EmotError(f"{origin}: actuator {name!r} is not a velocity actuator; emot's "
                             "outputs are target velocities: use <velocity joint=... kv=...> (or "
-                            "<general dyntype=\"filter\" ...> with a velocity servo's gain and "
-                            "bias, to low-pass the command)")
+                            "<general dyntype=\"filterexact\" dynprm=\"TAU\" ...> with a "
+                            "velocity servo's gain and bias, to low-pass the command)")
+        why = _dynamics_error(model, i)
+        if why is not None:
+            raise EmotError(f"{origin}: actuator {name!r}: {why}")
         if not model.actuator_ctrllimited[i]:
             raise EmotError(f"{origin}: actuator {name!r} has no ctrlrange; give it one "
                             "(the largest angular velocity the motor may demand)")
