@@ -101,3 +101,35 @@ def test_attempts_through_the_api_write_the_artifacts_of_the_one_returned(tmp_pa
     assert not (tmp_path / "r" / "report.html").exists()  # only the returned one's
     with pytest.raises(emot.EmotError, match="resume continues one run"):
         emot.evolve(out=tmp_path / "r", resume=True, attempts=2)
+
+
+def test_the_character_named_runs_whatever_the_task_names(tmp_path):
+    """The README's rule for a packaged name as well as an MJCF file: with another task,
+    the character named is the one that runs (build notes the difference)."""
+    from emot import api
+    from emot.errors import EmotNote
+    from emot.run import runner
+    from emot.sim import model as sim_model
+
+    _, task = own_character(tmp_path, character="models/worm.xml")
+    assert api.run_config(None, "madzia", str(task)).character == "madzia"
+    assert api.run_config(None, "jumper", "jumper").character == ""  # its own task
+    assert api.run_config(None, "jumper", None).task == "jumper"
+    with pytest.warns(EmotNote, match="the character is jumper .as given., not the task's"):
+        run = runner.build(tmp_path / "r", api.run_config(None, "jumper", str(task)))
+    assert run.character.xml == sim_model.load("jumper", run.task.senses).xml
+    with pytest.raises(emot.EmotError, match=r"madzia\.xml: the task senses 'base_pos'"):
+        runner.build(tmp_path / "r", api.run_config(None, "madzia", "jumper"))
+
+
+def test_an_own_character_with_a_task_object(tmp_path):
+    from emot.errors import EmotNote
+    from emot.tasks.base import Task
+
+    model, _ = own_character(tmp_path)
+    stand = Task(name="stand", character="elsewhere.xml", duration=0.3,
+                 measure=lambda trace: {"tilt": abs(1 - trace.sensor("base_up")[:, -1, 2])})
+    with pytest.warns(EmotNote, match="lamp.xml"):
+        result = emot.evolve(str(model), task=stand, out=tmp_path / "run", **QUICK,
+                             **NO_ARTIFACTS)
+    assert set(result.best["fitness"]["measures"]) == {"tilt"}

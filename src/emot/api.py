@@ -47,15 +47,20 @@ def settings(**given: Any) -> dict[str, Any]:
 
 
 def resolve(base: cfg.RunConfig, character: str | None, task: str | None,
-            **given: Any) -> cfg.RunConfig:
-    """The run's config from the CLI's arguments: a packaged name (the character and its
-    task) or an MJCF file (then a task file is needed); paths made absolute."""
+            task_object: bool = False, **given: Any) -> cfg.RunConfig:
+    """The run's config from the CLI's arguments: a packaged name (the character, and its
+    task unless another is given) or an MJCF file (then a task is needed: a file, or
+    `task_object` when it is a Task given apart); the character given is the one that runs,
+    whatever the task names; paths made absolute."""
     resolved_character = None
     if character:
         if character in PACKAGED:
-            task = task or character
+            if not (task or task_object):
+                task = character
+            elif task != character:  # another task: it runs on the character given
+                resolved_character = character
         elif character.endswith(".xml"):
-            if not task:
+            if not (task or task_object):
                 raise EmotError(f"{character}: a character of your own needs a task: "
                                 "--task my_task.py")
             path = Path(character)
@@ -91,7 +96,8 @@ def evolve(character: str | None = None, task: str | Task | None = None, *,
     run in `out` as its config.toml says (no settings beside it).
     """
     given_task = task if isinstance(task, Task) else None
-    conf = run_config(config, character, None if given_task else task, **given)
+    conf = run_config(config, character, None if given_task else task,
+                      task_object=given_task is not None, **given)
     if given_task is not None:
         conf = cfg.replace(conf, task=given_task.name)
     folder = Path(out) if out is not None else runner.default_folder(conf, given_task)
@@ -148,12 +154,12 @@ def run_attempts(config: cfg.RunConfig, folder: Path, attempts: int = 1, force: 
 
 
 def run_config(config: str | Path | cfg.RunConfig | None, character: str | None,
-               task: str | None, **given: Any) -> cfg.RunConfig:
+               task: str | None, task_object: bool = False, **given: Any) -> cfg.RunConfig:
     """The config a run would use: a config file or object (default: the paper's), the
-    character and task, and the settings given."""
+    character and task (`task_object`: a Task is given apart), and the settings given."""
     base = cfg.load(Path(config)) if isinstance(config, str | Path) else (
         config or cfg.RunConfig())
-    return resolve(base, character, task, **given)
+    return resolve(base, character, task, task_object, **given)
 
 
 def run(config: cfg.RunConfig, folder: Path, force: bool = False, task: Task | None = None,
