@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,6 +17,14 @@ from emot.quality import Thresholds, describe, failing
 from emot.run import config as cfg
 from emot.run import generalize, runner, targets
 from emot.sim.model import load
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def load_xml(xml: str):
+    import mujoco
+
+    return mujoco.MjModel.from_xml_string(xml)
 
 
 @pytest.fixture(scope="module")
@@ -46,6 +55,26 @@ def test_same_seed_same_targets_on_the_ring(model):
     assert (angles < -np.pi / 2).any() or (angles > np.pi / 2).any()  # behind the lamp too
     with pytest.raises(EmotError, match="no site 'nope'"):
         targets.training(model, 1, 2, site="nope")
+
+
+PROP = ('<body name="goalpost" pos="5 0 1"><geom size=".05"/><site name="flag" pos="0 0 .2"/>'
+        '</body>')
+
+
+def test_the_ring_is_around_the_character_and_its_site_in_the_world():
+    """A fixed prop listed before the character is not the ring's centre, and a site on a
+    body (whose position is in that body's frame, and which may move) is refused."""
+    xml = (ROOT / "src" / "emot" / "characters" / "jumper.xml").read_text()
+    with_prop = load_xml(xml.replace("<worldbody>", "<worldbody>" + PROP, 1))
+    assert np.allclose(targets.centre(with_prop)[0], targets.centre(load("jumper").model)[0])
+    assert np.array_equal(targets.held_out(with_prop), targets.held_out(load("jumper").model))
+    with pytest.raises(EmotError, match="site 'flag' is on body 'goalpost'; a target to move"):
+        targets.centre(with_prop, "flag")
+
+
+def test_a_ring_too_small_for_the_training_targets_is_an_error_not_a_hang(model):
+    with pytest.raises(EmotError, match="leaves no room for 4 training targets"):
+        targets.training(model, 1, 4, radius=(0.0, 0.05))
 
 
 @pytest.fixture(scope="module")
@@ -103,6 +132,13 @@ def test_evaluate_command_writes_the_result_and_a_top_view(run, tmp_path):
     assert len(root.findall("{http://www.w3.org/2000/svg}circle")) == 22  # + the start
     code, _, err = emot("evaluate", run, "--target", "1.2,-0.8", "--out", out)
     assert code == 2 and "exists; give --force" in err
+    mine = tmp_path / "mine.json"
+    mine.with_suffix(".svg").write_text("my figure")  # the top view beside it is checked too
+    code, _, err = emot("evaluate", run, "--target", "1,1", "--no-held-out", "--out", mine)
+    assert code == 2 and "mine.svg exists; give --force" in err
+    assert mine.with_suffix(".svg").read_text() == "my figure" and not mine.exists()
+    code, _, err = emot("evaluate", run, "--target", "1,1", "--out", tmp_path / "v.svg")
+    assert code == 2 and "name the JSON" in err
     code, _, err = emot("evaluate", run, "--target", "east", "--no-held-out")
     assert code == 2 and "--target wants X,Y" in err
 

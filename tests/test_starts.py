@@ -157,15 +157,17 @@ def emot(*args):
 
 
 def test_evaluate_perturbs_the_held_out_starts(run, tmp_path, model):
+    """The held-out starts are the held-out draws whatever else is judged: a target of the
+    user's own draws its start from a stream of its own."""
     out = tmp_path / "ev.json"
-    code, stdout, err = emot("evaluate", run, "--start-yaw", "90", "--pose-noise", "0",
-                             "--out", out)
+    code, stdout, err = emot("evaluate", run, "--start-yaw", "90", "--pose-noise", "0.05",
+                             "--target", "1,1", "--out", out)
     assert code == 0, err
-    assert sum("start turned" in line for line in stdout.splitlines()) == 20
+    assert sum("start turned" in line for line in stdout.splitlines()) == 21
+    assert "successes, held-out: " in stdout and "successes, yours: " in stdout
     result = json.loads(out.read_text())["targets"]
-    assert [r["start_yaw"] for r in result] == [y for y, _ in starts.held_out(model, 20, 90.0,
-                                                                              0.0)]
-    assert all(not r["joint_offsets"] for r in result)
+    drawn = [(r["start_yaw"], r["joint_offsets"]) for r in result]
+    assert drawn == starts.held_out(model, 20, 90.0, 0.05) + starts.yours(model, 1, 90.0, 0.05)
     code, _, err = emot("evaluate", run, "--pose-noise", "3", "--no-held-out",
                         "--target", "1,0")
     assert code == 2 and "pose_noise must be 0 to 1.0 radians" in err
@@ -179,7 +181,7 @@ def test_evaluate_judges_one_target_from_many_starts(run, tmp_path, model):
     assert code == 0, err
     result = json.loads(out.read_text())["targets"]
     assert [r["target"][:2] for r in result] == [[1.6, 0.0]] * 3
-    assert [(r["start_yaw"], r["joint_offsets"]) for r in result] == starts.held_out(
+    assert [(r["start_yaw"], r["joint_offsets"]) for r in result] == starts.yours(
         model, 3, 30.0, 0.1)
     assert len({r["measures"]["distance"] for r in result}) == 3  # three motions
     code, _, err = emot("evaluate", run, "--no-held-out", "--target", "1.6,0", "--starts",
@@ -206,3 +208,17 @@ def test_the_report_names_each_scenarios_start(run):
 
     page = report.render(run)
     assert page.count("start turned") >= 2  # both scenarios' labels
+
+
+def test_evaluate_may_judge_unperturbed_a_run_evolved_from_several_starts():
+    """A run's own `starts` is how it was trained, not what evaluate judges: --start-yaw 0
+    --pose-noise 0 on it is no error."""
+    import argparse
+
+    from emot.commands.evaluate_commands import _perturbation
+
+    config = cfg.RunConfig(targets=2, starts=3, start_yaw=20.0)
+    given = argparse.Namespace(start_yaw=0.0, pose_noise=0.0)
+    assert _perturbation(given, config) == (0.0, 0.0)
+    assert _perturbation(argparse.Namespace(start_yaw=None, pose_noise=None), config) == \
+        (20.0, 0.0)

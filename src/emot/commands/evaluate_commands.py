@@ -14,7 +14,8 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
                         "and/or your own: does the controller generalize?")
     ev.add_argument("run", type=Path)
     ev.add_argument("--target", action="append", default=[], metavar="X,Y",
-                    help="a target of your own (repeatable); metres, at the site's height")
+                    help="a target of your own (repeatable); metres, at the site's height; "
+                         "a negative X needs the = form: --target=-1.2,0.8")
     ev.add_argument("--no-held-out", action="store_true",
                     help="only the --target ones, not the 20 held-out targets")
     ev.add_argument("--start-yaw", type=float, metavar="DEG", help="turn each target's start "
@@ -58,7 +59,8 @@ def _perturbation(args: argparse.Namespace, config) -> tuple[float, float]:
 
     yaw = config.start_yaw if args.start_yaw is None else args.start_yaw
     noise = config.pose_noise if args.pose_noise is None else args.pose_noise
-    cfg.replace(config, start_yaw=yaw, pose_noise=noise)  # the same one-line errors
+    # the same one-line errors (starts=1: the run's own starts are not what is judged here)
+    cfg.replace(config, start_yaw=yaw, pose_noise=noise, starts=1)
     return yaw, noise
 
 
@@ -68,8 +70,13 @@ def evaluate(args: argparse.Namespace) -> int:
     from emot.quality import failing
     from emot.run import generalize, starts, targets
 
-    if args.out is not None and args.out.exists() and not args.force:
-        raise EmotError(f"{args.out} exists; give --force to replace it, or another --out")
+    if args.out is not None:
+        if args.out.suffix.lower() == ".svg":
+            raise EmotError(f"--out {args.out}: name the JSON (e.g. evaluation.json); the top "
+                            "view .svg is written beside it")
+        for path in (args.out, args.out.with_suffix(".svg")):
+            if path.exists() and not args.force:
+                raise EmotError(f"{path} exists; give --force to replace it, or another --out")
     if args.no_held_out and not args.target:
         raise EmotError("nothing to evaluate: --no-held-out needs at least one --target")
     run, best = generalize.load(args.run, args.trust)
@@ -83,9 +90,12 @@ def evaluate(args: argparse.Namespace) -> int:
     if args.starts > 1 and not (yaw or noise):
         raise EmotError("--starts N needs --start-yaw or --pose-noise (or a run evolved with "
                         "them): N unperturbed starts are N copies of one motion")
-    # each target args.starts times in a row, each time from its own held-out start
-    points = np.repeat(np.concatenate([held, _points(args.target, z)]), args.starts, axis=0)
-    begin = (starts.held_out(run.character.model, len(points), yaw, noise)
+    # each target args.starts times in a row, each time from its own start: the held-out
+    # targets' from the held-out draws, the user's from a stream of their own
+    mine = _points(args.target, z)
+    points = np.repeat(np.concatenate([held, mine]), args.starts, axis=0)
+    begin = (starts.held_out(run.character.model, len(held) * args.starts, yaw, noise)
+             + starts.yours(run.character.model, len(mine) * args.starts, yaw, noise)
              if yaw or noise else None)
     results = generalize.evaluate(run, best, points, begin)
     n_held = len(held) * args.starts
@@ -117,6 +127,11 @@ def _print(results: list[dict], n_held: int) -> None:
               f"{verdict}{dist}{fails}")
     judged = [r for r in results if r["success"] is not None]
     if judged:
+        for kind, held in (("held-out", True), ("yours", False)):
+            part = [r for i, r in enumerate(results)
+                    if (i < n_held) == held and r["success"] is not None]
+            if part and len(part) < len(judged):
+                print(f"successes, {kind}: {sum(r['success'] for r in part)}/{len(part)}")
         print(f"successes: {sum(r['success'] for r in judged)}/{len(judged)}")
         counts = Counter(k for r in results for k in r["quality_failed"])
         if counts:

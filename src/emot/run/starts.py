@@ -22,6 +22,7 @@ from emot.tasks.base import Scenario
 
 HELD_OUT_SEED = 152  # fixed: every run's held-out starts are the same
 _TRAINING_STREAM = 0x57A27  # training starts draw from their own stream of the run's seed
+_YOURS_STREAM = 0x90125  # the starts of the targets a user gives `emot evaluate`
 
 
 # A subclass, not new fields of Scenario: emot/tasks/base.py is part of every cached run's
@@ -118,5 +119,13 @@ def training(model: mujoco.MjModel, seed: int, n: int, yaw: float,
 
 def held_out(model: mujoco.MjModel, n: int, yaw: float,
              noise: float) -> list[tuple[float, dict[str, float]]]:
-    """The held-out perturbations (the same for every run: a fixed seed of their own)."""
+    """The held-out perturbations (the same for every run: a fixed seed of their own; the
+    yaws of n draws begin those of more, the joint offsets differ with n)."""
     return draw(model, np.random.default_rng(HELD_OUT_SEED), n, yaw, noise)
+
+
+def yours(model: mujoco.MjModel, n: int, yaw: float,
+          noise: float) -> list[tuple[float, dict[str, float]]]:
+    """The perturbations of a user's own targets: fixed too, from a stream of their own,
+    so adding a target changes nothing of the held-out ones."""
+    return draw(model, np.random.default_rng([HELD_OUT_SEED, _YOURS_STREAM]), n, yaw, noise)

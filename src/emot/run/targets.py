@@ -20,6 +20,7 @@ RING = (1.0, 2.0)  # metres from the root body's start
 HELD_OUT = 20
 HELD_OUT_SEED = 151  # fixed: every run is judged on the same held-out targets
 CLEARANCE = 0.1  # metres between a training target and every held-out one
+MAX_ROUNDS = 1000  # rounds of n draws before a ring is judged too small to hold them
 _TRAINING_STREAM = 0x7A26E7  # training targets draw from their own stream of the run's seed
 
 
@@ -45,11 +46,15 @@ def training(model: mujoco.MjModel, seed: int, n: int, site: str = "target",
     avoid = held_out(model, site, radius)
     rng = np.random.default_rng([seed, _TRAINING_STREAM])
     out: list[np.ndarray] = []
-    while len(out) < n:
+    for _ in range(MAX_ROUNDS):
         for p in _ring(rng, n, middle, z, radius):
             if len(out) < n and np.min(np.linalg.norm(avoid[:, :2] - p[:2], axis=1)) > CLEARANCE:
                 out.append(p)
-    return np.array(out)
+        if len(out) == n:
+            return np.array(out)
+    raise EmotError(f"target_radius {radius[0]:g}-{radius[1]:g} m leaves no room for {n} "
+                    f"training targets {CLEARANCE:g} m from every held-out one; widen the "
+                    "ring (--target-radius INNER,OUTER)")
 
 
 def scenarios(points: np.ndarray, site: str = "target") -> tuple[Scenario, ...]:
@@ -64,7 +69,13 @@ def centre(model: mujoco.MjModel, site: str = "target") -> tuple[np.ndarray, flo
         names = ", ".join(model.site(i).name for i in range(model.nsite)) or "none"
         raise EmotError(f"the character has no site {site!r} to move (its sites: {names})") \
             from None
+    if model.site_bodyid[sid] != 0:  # site_pos is in its body's frame, and it may move
+        raise EmotError(f"site {site!r} is on body {model.body(model.site_bodyid[sid]).name!r};"
+                        " a target to move must be a site of <worldbody>")
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    root = next((b for b in range(1, model.nbody) if model.body_parentid[b] == 0), 0)
+    on_world = [b for b in range(1, model.nbody) if model.body_parentid[b] == 0]
+    # the character: the first body on the world that moves (a fixed prop has no joint)
+    root = next((b for b in on_world if model.body_jntnum[b] > 0), on_world[0] if on_world
+                else 0)
     return np.array(data.xpos[root][:2]), float(model.site_pos[sid][2])
