@@ -26,6 +26,8 @@ from typing import Any
 import mujoco
 import numpy as np
 
+from emot.sim.root import root_body, root_free_joint
+
 REVERSAL_SPEED = 0.5  # rad/s on both sides of a sign change: a visible jitter
 WINDOW = 1.0  # seconds at the end over which a motion must be still
 
@@ -124,8 +126,8 @@ def jerk(position: np.ndarray, time: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Anatomy:
-    """Where a character's measures live in its model: the root body (the first free
-    joint's), its hinges, and the ground (the world's geoms)."""
+    """Where a character's measures live in its model: the root body (`emot.sim.root`), its
+    hinges, and the ground (the world's geoms)."""
 
     root_body: int
     root_qpos: int  # qpos address of the root's free joint (-1: fixed root)
@@ -135,13 +137,12 @@ class Anatomy:
 
     @staticmethod
     def of(model: mujoco.MjModel) -> Anatomy:
-        free = [j for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
-        root = int(model.jnt_bodyid[free[0]]) if free else 1
+        root, free = root_body(model), root_free_joint(model)
         inside = _subtree(model, root)
         hinges = [j for j in range(model.njnt) if model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE
                   and inside[model.jnt_bodyid[j]]]
-        return Anatomy(root, int(model.jnt_qposadr[free[0]]) if free else -1,
-                       int(model.jnt_dofadr[free[0]]) if free else -1,
+        return Anatomy(root, int(model.jnt_qposadr[free]) if free >= 0 else -1,
+                       int(model.jnt_dofadr[free]) if free >= 0 else -1,
                        np.array(model.jnt_dofadr[hinges], dtype=np.int64),
                        inside[model.geom_bodyid])
 

@@ -27,6 +27,7 @@ from emot.export.files import replacing
 from emot.export.geometry import shapes, sites
 from emot.export.trajectory import Trajectory
 from emot.gep import grammar
+from emot.sim.root import root_body
 
 HERE = Path(__file__).resolve().parent
 VENDOR = HERE / "vendor"
@@ -60,7 +61,7 @@ def page_data(run: Path) -> dict[str, Any]:
                       "program": [_instruction(ins, slot) for ins in program]})
     start = _first_scenario(run, best, model)  # moves model's sites: drawn where they are
     drawn = shapes(model) + sites(model)
-    root = next((b for b in range(1, model.nbody) if model.body_parentid[b] == 0), 1)
+    root = root_body(model)
     recorded = None
     if (run / "trajectory.npz").exists():
         traj = Trajectory.load(run)

@@ -15,6 +15,7 @@ import numpy as np
 from emot.errors import EmotError
 from emot.export.files import replacing
 from emot.export.trajectory import Trajectory
+from emot.sim.root import root_body
 
 
 def _camera(model: mujoco.MjModel) -> mujoco.MjvCamera:
@@ -34,7 +35,7 @@ def frames(traj: Trajectory, fps: float, width: int, height: int):
                         "raise <visual><global offwidth=... offheight=...>")
     data = mujoco.MjData(model)
     cam = _camera(model)
-    root = 1 if model.nbody > 1 else 0
+    root = root_body(model)
     with mujoco.Renderer(model, height, width) as renderer:
         lookat = None
         for k in traj.sample(fps):

@@ -18,6 +18,7 @@ import mujoco
 import numpy as np
 
 from emot.errors import EmotError
+from emot.sim.root import root_free_joint
 from emot.tasks.base import Scenario
 
 HELD_OUT_SEED = 152  # fixed: every run's held-out starts are the same
@@ -41,11 +42,10 @@ def is_perturbed(scenario: Scenario) -> bool:
 
 
 def root_joint(model: mujoco.MjModel) -> int:
-    """The free joint of the character's root body (the first body on the world)."""
-    for j in range(model.njnt):
-        body = model.jnt_bodyid[j]
-        if model.jnt_type[j] == int(mujoco.mjtJoint.mjJNT_FREE) and model.body_parentid[body] == 0:
-            return j
+    """The free joint of the character's root body (`emot.sim.root`)."""
+    joint = root_free_joint(model)
+    if joint >= 0:
+        return joint
     raise EmotError("start_yaw needs a character whose root body is free (a <freejoint/>); "
                     "this one has none: leave start_yaw at 0")
 

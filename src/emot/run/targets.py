@@ -14,6 +14,7 @@ import mujoco
 import numpy as np
 
 from emot.errors import EmotError
+from emot.sim.root import root_body
 from emot.tasks.base import Scenario
 
 RING = (1.0, 2.0)  # metres from the root body's start
@@ -74,8 +75,4 @@ def centre(model: mujoco.MjModel, site: str = "target") -> tuple[np.ndarray, flo
                         " a target to move must be a site of <worldbody>")
     data = mujoco.MjData(model)
     mujoco.mj_forward(model, data)
-    on_world = [b for b in range(1, model.nbody) if model.body_parentid[b] == 0]
-    # the character: the first body on the world that moves (a fixed prop has no joint)
-    root = next((b for b in on_world if model.body_jntnum[b] > 0), on_world[0] if on_world
-                else 0)
-    return np.array(data.xpos[root][:2]), float(model.site_pos[sid][2])
+    return np.array(data.xpos[root_body(model)][:2]), float(model.site_pos[sid][2])
