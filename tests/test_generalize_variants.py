@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import sys
 from pathlib import Path
 
@@ -648,3 +649,32 @@ def test_with_its_filter_chosen_on_training_the_search_s_gait_reaches_17_held_ou
     assert training == {0.0: 11, 0.01: 13, 0.02: 10, 0.04: 10}
     held_out = filter_probe.probe_gait("search", 0.01, "held-out")
     assert (held_out["animator_grade"], held_out["of"]) == (17, 20)
+
+
+SEED_7 = "pinned-turn+10-gate0.04-d92f497597532ed8"  # the filtered row's report seed 7
+
+
+def test_a_kept_controller_rebuilds_its_run_and_its_held_out_verdict(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """restore.py: the filtered row's seed 7 from controllers/ alone — the model built again
+    is the one its best.json recorded, the held-out verdict the cached one (15 of 20) — and
+    a kept file whose model digest is not the task's is refused, no folder written."""
+    import restore
+
+    from emot.errors import EmotError
+
+    monkeypatch.chdir(HERE.parents[1])  # the key holds the task as the command gave it
+    config = cfg.replace(cfg.RunConfig(), task="experiments/generalize/variants/"
+                         "jumper_round_head_distance_filter.py", seed=7, targets=8,
+                         gep_population_size=200, head=15)
+    assert pinned_bearing.name(config, 10.0, "turn", 0.04) == SEED_7
+    folder = tmp_path / "runs" / SEED_7
+    assert restore.restore(config, HERE / "controllers" / f"{SEED_7}.json", folder)
+    assert not restore.restore(config, HERE / "controllers" / f"{SEED_7}.json", folder)
+    assert "15 of 20" in restore.check(folder, HERE / "heldout" / f"{SEED_7}.json")
+    forged = tmp_path / "forged.json"
+    content = controller.read(HERE / "controllers" / f"{SEED_7}.json")
+    forged.write_text(json.dumps({**content, "files": {"model.xml": "0" * 64}}))
+    with pytest.raises(EmotError, match=r"builds another model\.xml now"):
+        restore.restore(config, forged, tmp_path / "runs" / "forged")
+    assert not (tmp_path / "runs" / "forged").exists()

@@ -245,10 +245,8 @@ def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
             yield json.loads(path.read_text()) if path.exists() else None
 
 
-def main() -> None:
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    driver.add_row_flags(p)
-    driver.add_sweep_flags(p)
+def add_pin_flags(p: argparse.ArgumentParser) -> None:
+    """The flags that name a pinned row's runs, beside generalize.py's row flags."""
     p.add_argument("--gain", type=float, default=2.0, help="the bearing's gene: GAIN * "
                    "target[1]")
     p.add_argument("--law", choices=sorted(LAWS), default="proportional",
@@ -257,6 +255,13 @@ def main() -> None:
     p.add_argument("--gate", type=float, default=0.0, help="every other gene written as "
                    "ifneg(distance - GATE, 0, command), the command evolved (metres; 0: none; "
                    "needs the `distance` sense)")
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    driver.add_row_flags(p)
+    driver.add_sweep_flags(p)
+    add_pin_flags(p)
     a = p.parse_args()
     root = a.root.resolve()
     print(driver.HEADER)
