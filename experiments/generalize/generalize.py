@@ -77,6 +77,8 @@ def add_row_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--population", type=int, default=None)
     p.add_argument("--head", type=int, default=None, help="each gene's head length "
                    "(Table 2: 10)")
+    p.add_argument("--duration", type=float, default=0.0, help="seconds simulated, in "
+                   "evolution and on the held-out targets (0: the task's; the Jumper's 20)")
     p.add_argument("--functions", default=",".join(cfg.EMOT_FUNCTIONS),
                    help="the function set, comma-separated (emot gep functions)")
     p.add_argument("--aggregate", choices=cfg.AGGREGATES, default="mean",
@@ -97,7 +99,7 @@ def row_configs(a: argparse.Namespace, size: int) -> list[cfg.RunConfig]:
                         gep_population_size=a.population, head=a.head, start_yaw=a.start_yaw,
                         pose_noise=a.pose_noise, starts=a.starts,
                         functions=tuple(a.functions.split(",")), aggregate=a.aggregate,
-                        gep_selection=a.selection)
+                        gep_selection=a.selection, duration=a.duration)
             for s in seeds(a.seeds)]
 
 
@@ -110,6 +112,7 @@ def row_label(a: argparse.Namespace, size: int) -> str:
         f", head {a.head}" if a.head else "") + (
         f", {a.aggregate} target" if a.aggregate != "mean" else "") + (
         f", {a.selection}" if a.selection != "tournament" else "") + (
+        f", {a.duration:g} s" if a.duration else "") + (
         f", {Path(a.task).stem}" if a.task != "jumper" else "")
 
 
