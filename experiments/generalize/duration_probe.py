@@ -8,6 +8,11 @@ measures over "the last second" are then the new duration's last second), by the
 Jumper's success. At the run's own duration it must reproduce heldout/KEY.json, or it stops.
 
     .venv/bin/python experiments/generalize/duration_probe.py --runs KEY[,KEY] [--durations 30,40]
+        [--per 20]
+
+Beside the packaged verdict, a strict column: chatter is fast reversals per second over the
+whole motion, so a longer motion with the same reversals reads as calmer; the strict column
+allows only the reversals of the run's own duration (or of --per seconds).
 
 (runs/KEY/ must be here: restore.py rebuilds a reported run's folder from controllers/.)
 """
@@ -17,13 +22,16 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+from collections import Counter
 from pathlib import Path
 
 import generalize as driver  # this folder's driver: its verdicts
 import pinned_bearing
+from failures import failed_checks
 
 from emot.errors import EmotError
-from emot.run import runner
+from emot.gep.genome import Population
+from emot.run import generalize, runner, targets
 
 HERE = Path(__file__).resolve().parent
 
@@ -35,25 +43,44 @@ def lasting(run: runner.Run, duration: float) -> runner.Run:
     return dataclasses.replace(run, sim=dataclasses.replace(run.sim, n_steps=steps))
 
 
+def failing(run: runner.Run, best: Population, per: float) -> tuple[int, str]:
+    """The held-out targets animator-grade with chatter held to the reversals `per` seconds
+    allow (chatter is reversals per second of the whole motion: over a longer one the same
+    reversals read as fewer per second), and how many fail each check, most first."""
+    points = targets.held_out(run.character.model, run.config.target_site,
+                              run.config.target_radius)
+    results = generalize.evaluate(run, best, points)
+    bound = run.task.quality.chatter * per / run.duration  # the same count of reversals
+    strict = sum(bool(r["success"]) and r["measures"]["chatter"] <= bound for r in results)
+    counts = Counter(c for r in results for c in failed_checks(r["measures"]))
+    return strict, ", ".join(f"{c} {n}" for c, n in counts.most_common()) or "none"
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", required=True, help="run keys (folders under runs/), comma-"
                    "separated")
-    p.add_argument("--durations", default="30,40", help="seconds, comma-separated")
+    p.add_argument("--durations", default="30,40", help="seconds, comma-separated ('': the "
+                   "run's own alone)")
+    p.add_argument("--per", type=float, default=0.0, help="chatter held to the reversals "
+                   "of PER seconds in the strict column (0: the run's own duration)")
     a = p.parse_args()
-    print("| run | duration | held-out animator-grade (of 20) | within 5 % | median distance "
-          "| median fastest joint, last s |\n|---|---|---|---|---|---|")
+    per = f"{a.per:g} s" if a.per else "the run's own duration"
+    print("| run | duration | held-out animator-grade (of 20) | the same, chatter held to the "
+          f"reversals of {per} | within 5 % | median distance | median "
+          "fastest joint, last s | what fails (targets) |\n|---|---|---|---|---|---|---|---|")
     for key in a.runs.split(","):
         run, best = pinned_bearing.load(HERE / "runs" / key)
         own = run.duration
-        for duration in [own, *(float(d) for d in a.durations.split(","))]:
+        for duration in [own, *(float(d) for d in a.durations.split(",") if d)]:
             v = driver.verdict(lasting(run, duration), best)
             if duration == own and v != json.loads((HERE / "heldout" / f"{key}.json")
                                                    .read_text()):
                 raise EmotError(f"{key}: at its own duration the verdict is not the cached one")
-            print(f"| {key} | {duration:g} s | {v['successes']} | {v['within_5']} | "
-                  f"{100 * v['distance_median']:.1f} % | {v['still_median']:.2g} rad/s |",
-                  flush=True)
+            strict, fails = failing(lasting(run, duration), best, a.per or own)
+            print(f"| {key} | {duration:g} s | {v['successes']} | {strict} | {v['within_5']} | "
+                  f"{100 * v['distance_median']:.1f} % | {v['still_median']:.2g} rad/s | "
+                  f"{fails} |", flush=True)
 
 
 if __name__ == "__main__":
