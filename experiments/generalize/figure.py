@@ -2,9 +2,10 @@
 the cached verdicts (heldout/KEY.json; run generalize.py first).
 
 Left: held-out targets reached per run, by the old notion (within 10 %) and animator-grade.
-The last three rows are pinned_bearing.py's on the round base (its bearing pinned, gain 10):
-the packaged prices, the head strike priced from the first generation, and that price with
-the distance to the target as a sense.
+The last four rows are pinned_bearing.py's on the round base (its bearing pinned, gain 10):
+the packaged prices, the head strike priced from the first generation, that price with the
+distance to the target as a sense, and that setting with an arrival gate (0.04 m) on motors
+that low-pass their command (eight targets, head 15).
 Right: where each run's controller ends — its median held-out distance against the median
 fastest joint over the last second — with the animator-grade corner shaded: a run there
 arrives and stands still; steering runs sit top left (they arrive and keep moving), runs
@@ -29,15 +30,18 @@ HERE = Path(__file__).resolve().parent
 ROUND = "experiments/generalize/variants/jumper_round.py"
 HEAD = "experiments/generalize/variants/jumper_round_head.py"
 DISTANCE = "experiments/generalize/variants/jumper_round_head_distance.py"
+FILTER = "experiments/generalize/variants/jumper_round_head_distance_filter.py"
 ROWS = (("--sizes", "0"), ("--sizes", "4"), ("--sizes", "4", "--population", "200"),
         ("--sizes", "8"), ("--sizes", "16"),
         # pinned_bearing.py's row: the bearing pinned (turn, gain 10) on the round base
         ("--sizes", "4", "--population", "200", "--task", ROUND),
         ("--sizes", "4", "--population", "200", "--task", HEAD),
-        ("--sizes", "4", "--population", "200", "--task", DISTANCE))
-PINNED = {row: (10.0, "turn") for row in ROWS[-3:]}
+        ("--sizes", "4", "--population", "200", "--task", DISTANCE),
+        # and its arrival gate (0.04 m) on motors that low-pass their command, head 15
+        ("--sizes", "8", "--population", "200", "--head", "15", "--task", FILTER))
+PINNED = {**{row: (10.0, "turn", 0.0) for row in ROWS[-4:-1]}, ROWS[-1]: (10.0, "turn", 0.04)}
 COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b",
-           "#e377c2")
+           "#e377c2", "#17becf")
 
 
 def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
@@ -58,8 +62,9 @@ def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
         label += f", pop. {a.population}"
     if flags in PINNED:
         label += "\npinned, round"
-        label += "\n+ head price" if HEAD in flags or DISTANCE in flags else ""
-        label += "\n+ distance" if DISTANCE in flags else ""
+        label += "\n+ head price" if {HEAD, DISTANCE, FILTER} & set(flags) else ""
+        label += "\n+ distance" if {DISTANCE, FILTER} & set(flags) else ""
+        label += "\n+ gate, filter" if FILTER in flags else ""
     return label, [h for h in found if h is not None]
 
 
@@ -84,7 +89,8 @@ def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
     left.set_ylim(-1, 21)
     left.set_title("dots: within 10 % (old notion), line: mean; x: animator-grade",
                    fontsize=9)
-    right.fill_between([0, 5], 1e-4, 0.05, color="#c7e9c0", label="animator-grade corner")
+    right.fill_between([0, 5], 1e-4, 0.05, color="#c7e9c0", label="animator-grade corner",
+                       zorder=0)  # under the dots: a run in the corner must show
     right.set_yscale("log")
     right.set_xlim(0, 135)
     right.set_ylim(1e-4, 30)
