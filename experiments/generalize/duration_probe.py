@@ -30,7 +30,6 @@ import pinned_bearing
 from failures import failed_checks
 
 from emot.errors import EmotError
-from emot.gep.genome import Population
 from emot.run import generalize, runner, targets
 
 HERE = Path(__file__).resolve().parent
@@ -43,14 +42,9 @@ def lasting(run: runner.Run, duration: float) -> runner.Run:
     return dataclasses.replace(run, sim=dataclasses.replace(run.sim, n_steps=steps))
 
 
-def failing(run: runner.Run, best: Population, per: float) -> tuple[int, str]:
-    """The held-out targets animator-grade with chatter held to the reversals `per` seconds
-    allow (chatter is reversals per second of the whole motion: over a longer one the same
-    reversals read as fewer per second), and how many fail each check, most first."""
-    points = targets.held_out(run.character.model, run.config.target_site,
-                              run.config.target_radius)
-    results = generalize.evaluate(run, best, points)
-    bound = run.task.quality.chatter * per / run.duration  # the same count of reversals
+def failing(results: list[dict], bound: float) -> tuple[int, str]:
+    """How many held-out targets are animator-grade with chatter at most `bound` reversals
+    per second, and how many fail each check, most first."""
     strict = sum(bool(r["success"]) and r["measures"]["chatter"] <= bound for r in results)
     counts = Counter(c for r in results for c in failed_checks(r["measures"]))
     return strict, ", ".join(f"{c} {n}" for c, n in counts.most_common()) or "none"
@@ -72,12 +66,18 @@ def main() -> None:
     for key in a.runs.split(","):
         run, best = pinned_bearing.load(HERE / "runs" / key)
         own = run.duration
+        points = targets.held_out(run.character.model, run.config.target_site,
+                                  run.config.target_radius)
         for duration in [own, *(float(d) for d in a.durations.split(",") if d)]:
-            v = driver.verdict(lasting(run, duration), best)
+            results = generalize.evaluate(lasting(run, duration), best, points)
+            v = driver.summarized(results)
             if duration == own and v != json.loads((HERE / "heldout" / f"{key}.json")
                                                    .read_text()):
                 raise EmotError(f"{key}: at its own duration the verdict is not the cached one")
-            strict, fails = failing(lasting(run, duration), best, a.per or own)
+            # chatter is reversals per second of the whole motion: allow only as many
+            # reversals as `per` seconds would, however long the motion
+            bound = run.task.quality.chatter * (a.per or own) / duration
+            strict, fails = failing(results, bound)
             print(f"| {key} | {duration:g} s | {v['successes']} | {strict} | {v['within_5']} | "
                   f"{100 * v['distance_median']:.1f} % | {v['still_median']:.2g} rad/s | "
                   f"{fails} |", flush=True)

@@ -165,7 +165,11 @@ def verdict(run: runner.Run, individual: Population) -> dict:
     median distance and median fastest joint over the last second."""
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
-    results = generalize.evaluate(run, individual, points)
+    return summarized(generalize.evaluate(run, individual, points))
+
+
+def summarized(results: list[dict]) -> dict:
+    """`verdict`'s numbers from generalize.evaluate's per-target results."""
     ms = [{k: np.asarray([v]) for k, v in r["measures"].items()} for r in results]
     return {"successes": int(sum(bool(r["success"]) for r in results)), "of": len(results),
             "distance_median": float(np.median([r["measures"]["distance"] for r in results])),
