@@ -12,7 +12,7 @@ import numpy as np
 
 from emot.errors import UserTaskError
 from emot.gep.karva import Programs
-from emot.run import program_loop, starts
+from emot.run import memory, program_loop, starts
 from emot.sim.model import Character
 from emot.sim.rollout import Recording, Trace
 from emot.tasks.base import Task, TaskTrace, check_measures
@@ -75,6 +75,13 @@ def measure_programs(character: Character, task: Task, programs: Programs, sim: 
     in the last bit with an array's shape, so measuring the whole batch at once would make a
     value depend on which other individuals shared the batch (the cache, the chunking).
     """
+    measured = _measured(character, task, programs, sim, generation)
+    memory.release()  # the trace is gone: give its pages back (emot.run.memory)
+    return measured
+
+
+def _measured(character: Character, task: Task, programs: Programs, sim: Simulation,
+              generation: int) -> tuple[dict[str, np.ndarray], np.ndarray, dict[int, str]]:
     n_scen = len(task.scenarios)
     trace = simulate(character, task, programs, sim)
     parts = []
