@@ -1,13 +1,13 @@
 """Give the memory a generation's simulations freed back to the system.
 
-A generation's trace is many arrays of a few hundred kB each (one per simulation and
-channel), made and dropped at once. glibc keeps freed heap memory for reuse and returns
-only what lies at the top of the heap, so a long run's resident memory climbs by the
-pages freed in the middle: measured with `benchmarks/memory.py` (8 targets, 25 s,
-population 40), 285 MB after generation 1 and 833 MB after 8, where trimming each
-generation holds it at about 210 MB; the report sweeps' workers (population 200) passed
-9 GB each. `malloc_trim(0)` hands those pages back; it changes no result (only pages no
-array holds). Where the C library has no malloc_trim (macOS, musl), nothing is done.
+A generation's simulations make and drop hundreds of MB of arrays at once. glibc keeps
+freed heap memory for reuse and gives back only what lies at the top of the heap, so a run's
+resident memory climbed by the pages freed beneath: `benchmarks/memory.py` (the Jumper, 8
+training targets, 25 s, population 40) measured 282 MB after generation 1 and 829 MB after
+8 without this, 204-240 MB throughout with it; a report sweep's workers (population 200)
+had passed 9 GB each. `malloc_trim(0)` hands those pages back (about 17 ms a generation
+there, against 8-25 s of simulation) and changes no result: it touches only pages no array
+holds. Where the C library has no malloc_trim (macOS, musl), nothing is done.
 """
 
 from __future__ import annotations
