@@ -678,3 +678,32 @@ def test_a_kept_controller_rebuilds_its_run_and_its_held_out_verdict(
     with pytest.raises(EmotError, match=r"builds another model\.xml now"):
         restore.restore(config, forged, tmp_path / "runs" / "forged")
     assert not (tmp_path / "runs" / "forged").exists()
+
+
+def test_a_pinned_second_stage_begins_with_its_first_stages_last_population(
+        tmp_path: Path) -> None:
+    """pinned_bearing --first-task: a second stage starts from the first stage's last
+    population (the one its last generation evaluated, the pin's constants outside Table 2's
+    range accepted), so with the same task its first generation's figures are the first
+    stage's last; its config records the source and the population's digest, and its key differs."""
+    from emot.run import start_from
+
+    config = cfg.replace(cfg.RunConfig(), targets=2, gep_population_size=6, generations=3,
+                         duration=0.2, seed=3)
+    first = pinned_bearing.run_one(config, str(tmp_path / "a"), 10.0, "turn")
+    source = tmp_path / "a" / "runs" / first["key"]
+    # one generation: judged in the phase (sqrt(p / P) = 1) the source's last was
+    second = cfg.replace(config, generations=1, start_from=str(source))
+    run = pinned_bearing.runner.build(tmp_path / "x", second)
+    engine = pinned_bearing.PinnedEngine(run.engine, 10.0, "turn")
+    recorded, pop = pinned_bearing.second_stage(second, tmp_path / "x", engine)
+    last = start_from.last_population(source)
+    for field in ("genes", "dc", "constants"):
+        assert np.array_equal(getattr(pop, field), getattr(last, field)), field
+    assert recorded.start_digest == start_from.digest(source)
+    summary = pinned_bearing.run_one(second, str(tmp_path / "b"), 10.0, "turn")
+    assert summary["key"] != first["key"]
+    for name in ("best", "best_adjusted", "mean_adjusted"):
+        assert summary["generations"][name][0] == first["generations"][name][-1], name
+    folder = tmp_path / "b" / "runs" / summary["key"]
+    assert cfg.load_run(folder).start_digest == recorded.start_digest

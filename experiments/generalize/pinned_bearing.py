@@ -17,12 +17,18 @@ held-out targets as every row is (generalize.verdict).
 
     .venv/bin/python experiments/generalize/pinned_bearing.py --sizes 4 --seeds 101-104
         [--gain 2] [--law turn] [--gate 0.04] [--population 200] [--workers 2] [--report]
+        [--first-task TASK [--first-root DIR]]
 
 With `--gate R` (a task that senses `distance`) the stop is given as well: every other gene
 is held at `ifneg(distance - R, 0, command)` — each command 0, so each velocity motor holds
 its joint, while the lamp is within R of the target — and only the commands evolve (Karva
 position 3 on: at head 10, five of the ten head positions; `--head 15` gives them ten).
 Runs in runs/pinned+GAIN-gateR-KEY/.
+
+With `--first-task TASK` a run is a second stage (emot's `--start-from`): it begins from the
+last population of the same run (flags, seed, so the same training targets) evolved with
+TASK, its pin written again, and evolves with `--task` for its generations anew; the first
+stage must have finished under `--first-root` (default `--root`).
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
 verdicts in heldout/pinned+GAIN-KEY.json. A run cut short goes on from its last
@@ -52,7 +58,7 @@ import numpy as np
 from emot.errors import EmotError
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.genome import Population
-from emot.run import checkpoint, generalize, runner, sweep, trust
+from emot.run import checkpoint, generalize, runner, start_from, sweep, trust
 from emot.run import config as cfg
 from emot.tasks.loader import PACKAGED
 
@@ -192,17 +198,39 @@ def _begun(folder: Path, config: cfg.RunConfig, engine: Any,
         shutil.rmtree(folder)  # cut short before its first checkpoint
     run = runner.build(folder, config)
     run.engine = engine(run.engine)
+    first = None
+    if config.start_from:
+        config, first = second_stage(config, folder, run.engine)
+        run.config = config
     lock = runner.prepare_folder(folder, force=False)
     try:
         (folder / "config.toml").write_text(cfg.dumps(config))
         (folder / "model.xml").write_text(run.character.xml)
         (folder / "log.jsonl").write_text("")
         rng = np.random.default_rng(config.seed)
-        state = run.engine.init(rng)
+        state = run.engine.init(rng)  # drawn either way, as evolve() does
+        if first is not None:  # a second stage: the source's last population, pinned again
+            state = run.engine.pin(dataclasses.replace(state, population=first))
         run.files = checkpoint.digests(folder)
         return runner._loop(run, state, rng, hooks)  # evolve()'s loop, with this engine
     finally:
         lock.release()
+
+
+def second_stage(config: cfg.RunConfig, folder: Path, engine: PinnedEngine
+                 ) -> tuple[cfg.RunConfig, Population]:
+    """The population a run with `start_from` begins with (the source's last, a pinned
+    run's), and its config as recorded, as runner.evolve takes them; the constants are
+    checked against the range widened to the pin's (a gain of 10, a turn of 6 rad/s)."""
+    source = Path(config.start_from).resolve()
+    if source == folder.resolve():
+        raise EmotError(f"--first-task: the first stage {source} is this run's own folder")
+    lo, hi = engine.spec.constant_range
+    bound = max(abs(lo), abs(hi), abs(engine.gain), TURN)
+    wide = dataclasses.replace(engine.spec, constant_range=(-bound, bound))
+    first = start_from.population(source, wide, config.gep.population_size)
+    return (cfg.replace(config, start_from=str(source),
+                        start_digest=start_from.digest(source)), first)
 
 
 def _continued(folder: Path, config: cfg.RunConfig, engine: Any,
@@ -255,6 +283,26 @@ def add_pin_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gate", type=float, default=0.0, help="every other gene written as "
                    "ifneg(distance - GATE, 0, command), the command evolved (metres; 0: none; "
                    "needs the `distance` sense)")
+    p.add_argument("--first-task", default="", help="a second stage: each run starts from "
+                   "the last population of the same run (flags, seed) evolved with this task, "
+                   "under --first-root (default --root), its pin written again")
+    p.add_argument("--first-root", type=Path, default=None, help="where the first stage's "
+                   "runs/ are")
+
+
+def second_stages(a: argparse.Namespace, configs: list[cfg.RunConfig]
+                  ) -> list[cfg.RunConfig]:
+    """`configs`, each starting from its first stage (--first-task) where that has finished;
+    those whose first stage has not are left out, with a line saying so."""
+    root = (a.first_root or a.root).resolve()
+    out = []
+    for c in configs:
+        source = root / "runs" / name(cfg.replace(c, task=a.first_task), a.gain, a.law, a.gate)
+        if (source / "best.json").exists():
+            out.append(cfg.replace(c, start_from=str(source)))
+        else:
+            print(f"seed {c.seed}: its first stage {source} has not finished (run it first)")
+    return out
 
 
 def main() -> None:
@@ -267,9 +315,12 @@ def main() -> None:
     print(driver.HEADER)
     for size in (int(s) for s in a.sizes.split(",")):
         configs = driver.row_configs(a, size)
+        if a.first_task:
+            configs = second_stages(a, configs)
         label = f"{driver.row_label(a, size)}, bearing {a.gain:g} target[1]" + (
             f" ({a.law})" if a.law != "proportional" else "") + (
-            f", gate {a.gate:g} m" if a.gate > 0 else "")
+            f", gate {a.gate:g} m" if a.gate > 0 else "") + (
+            f", from {Path(a.first_task).stem}" if a.first_task else "")
         for c, s in zip(configs, summaries(a, root, configs), strict=True):
             if not s:
                 continue
