@@ -587,16 +587,20 @@ def test_the_hop_search_s_best_gait_is_animator_grade_on_13_held_out_targets() -
     assert (held_out["animator_grade"], held_out["within_5"]) == (13, 18)
 
 
-def test_the_filtered_variant_is_the_distance_model_with_its_commands_low_passed() -> None:
-    """jumper_round_distance_filter.xml moves, bit for bit, as jumper_round_distance.xml with
-    every motor given filter_probe's 20 ms filter (nothing else differs), the filter lags a
-    step command as a first-order filter does, and its task scores and senses as
+@pytest.mark.parametrize("stem, tau", [("filter", 0.02), ("filter30", 0.03)])
+def test_the_filtered_variant_is_the_distance_model_with_its_commands_low_passed(
+        stem: str, tau: float) -> None:
+    """jumper_round_distance_{stem}.xml moves, bit for bit, as jumper_round_distance.xml with
+    every motor given filter_probe's filter of `tau` (nothing else differs), the filter lags
+    a step command as a first-order filter does, and its task scores and senses as
     jumper_round_head_distance.py's."""
+    import importlib
+
     import filter_probe
 
     variant = mujoco.MjModel.from_xml_path(str(HERE / "variants"
-                                               / "jumper_round_distance_filter.xml"))
-    probe = filter_probe.filtered(HERE / "variants" / "jumper_round_distance.xml", 0.02)
+                                               / f"jumper_round_distance_{stem}.xml"))
+    probe = filter_probe.filtered(HERE / "variants" / "jumper_round_distance.xml", tau)
     controls = np.random.default_rng(8).uniform(-12, 12, (400, variant.nu))
     for target in ((1.6, 0.0, 0.005), (-1.0, 1.2, 0.005)):
         assert np.array_equal(_steps(variant, target, controls)[0],
@@ -605,16 +609,16 @@ def test_the_filtered_variant_is_the_distance_model_with_its_commands_low_passed
     data.ctrl[:] = 1.0
     for _ in range(4):  # 20 ms of a unit step: a true 20 ms filter reaches 1 - e^-1 = 0.632,
         mujoco.mj_step(variant, data)  # MuJoCo's Euler steps of 5 ms 1 - 0.75^4 = 0.684
-    assert np.allclose(data.act, 1 - (1 - 0.005 / 0.02) ** 4)
+    assert np.allclose(data.act, 1 - (1 - 0.005 / tau) ** 4)
 
     sys.path.insert(0, str(HERE / "variants"))
     import jumper_round_head_distance
-    import jumper_round_head_distance_filter as filtered_task
 
     from emot.tasks.base import Context
 
+    filtered_task = importlib.import_module(f"jumper_round_head_distance_{stem}")
     assert filtered_task.SENSES == jumper_round_head_distance.SENSES
-    assert filtered_task.TASK.character == "jumper_round_distance_filter.xml"
+    assert filtered_task.TASK.character == f"jumper_round_distance_{stem}.xml"
     for generation in (1, 25, 50):
         c = Context(generation, 50)
         assert np.array_equal(filtered_task.score(STRUCK_AND_NOT, c),
