@@ -413,13 +413,17 @@ def test_the_round_distance_sense_adds_no_force_and_scores_as_the_head_price() -
     assert jumper_round_head_distance.SENSES[:-1] == jumper_round_head.SENSES
 
 
-def test_the_chatter_priced_variant_adds_up_to_a_whole_target_for_chatter() -> None:
-    """variants/jumper_round_head_distance_chatter.py: jumper_round_head_distance.py's score
-    plus 0 at or under 1 fast reversal a second, 1 at 4 or more, log-linear between, at every
-    phase; the same model and senses."""
+@pytest.mark.parametrize("priced, plain", [
+    ("jumper_round_head_distance_chatter", "jumper_round_head_distance"),
+    ("jumper_round_head_distance_filter30_chatter", "jumper_round_head_distance_filter30")])
+def test_the_chatter_priced_variant_adds_up_to_a_whole_target_for_chatter(
+        priced: str, plain: str) -> None:
+    """variants/{priced}.py: {plain}.py's score plus 0 at or under 1 fast reversal a second,
+    1 at 4 or more, log-linear between, at every phase; the same model and senses."""
+    import importlib
+
     sys.path.insert(0, str(HERE / "variants"))
-    import jumper_round_head_distance
-    import jumper_round_head_distance_chatter as chatter_priced
+    chatter_priced, unpriced = map(importlib.import_module, (priced, plain))
 
     from emot.tasks.base import Context
 
@@ -427,10 +431,10 @@ def test_the_chatter_priced_variant_adds_up_to_a_whole_target_for_chatter() -> N
         m = {**STRUCK_AND_NOT, "chatter": np.array([rate, rate])}
         for generation in (1, 25, 50):
             c = Context(generation, 50)
-            extra = chatter_priced.score(m, c) - jumper_round_head_distance.score(m, c)
+            extra = chatter_priced.score(m, c) - unpriced.score(m, c)
             assert extra == pytest.approx([price, price])
-    assert chatter_priced.SENSES == jumper_round_head_distance.SENSES
-    assert chatter_priced.TASK.character == jumper_round_head_distance.TASK.character
+    assert chatter_priced.SENSES == unpriced.SENSES
+    assert chatter_priced.TASK.character == unpriced.TASK.character
 
 
 def test_the_late_chatter_variant_prices_chatter_by_the_generation_s_share() -> None:
