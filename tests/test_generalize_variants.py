@@ -688,6 +688,43 @@ def test_a_kept_controller_rebuilds_its_run_and_its_held_out_verdict(
     assert not (tmp_path / "runs" / "forged").exists()
 
 
+def test_a_kept_second_stage_rebuilds_under_its_own_key(tmp_path: Path) -> None:
+    """restore.py with --first-task: the second stage's config names its first stage's
+    folder and the digest of the population it began with, as the run's own did, so the
+    rebuilt run has the run's key and replays its held-out verdict; a first stage without
+    its checkpoint is refused with what to do."""
+    import argparse
+    import shutil
+
+    import restore
+
+    from emot.errors import EmotError
+
+    config = cfg.replace(cfg.RunConfig(), targets=2, gep_population_size=6, generations=2,
+                         duration=0.2, seed=4)
+    root = tmp_path / "r"
+    first = pinned_bearing.run_one(config, str(root), 10.0, "turn")
+    source = root / "runs" / first["key"]
+    second = pinned_bearing.run_one(cfg.replace(config, start_from=str(source)), str(root),
+                                    10.0, "turn")
+    folder = root / "runs" / second["key"]
+    before = driver.verdict(*pinned_bearing.load(folder))
+    kept = tmp_path / "kept.json"
+    shutil.copyfile(folder / "best.json", kept)
+    recorded = cfg.load_run(folder)
+    shutil.rmtree(folder)
+    flags = argparse.Namespace(root=root, first_root=None, first_task=config.task,
+                               gain=10.0, law="turn", gate=0.0)
+    rebuilt = restore.second_stage(flags, config)
+    assert (rebuilt.start_from, rebuilt.start_digest) == (str(source), recorded.start_digest)
+    assert pinned_bearing.name(rebuilt, 10.0, "turn") == second["key"]
+    assert restore.restore(rebuilt, kept, folder)
+    assert driver.verdict(*pinned_bearing.load(folder)) == before
+    (source / "checkpoint").rename(source / "gone")
+    with pytest.raises(EmotError, match="has no checkpoint here"):
+        restore.second_stage(flags, config)
+
+
 def test_a_pinned_second_stage_begins_with_its_first_stages_last_population(
         tmp_path: Path) -> None:
     """pinned_bearing --first-task: a second stage starts from the first stage's last

@@ -13,6 +13,10 @@ held-out verdict is simulated again and must equal heldout/KEY.json's.
         --head 15 --law turn --gain 10 --gate 0.04 --task
         experiments/generalize/variants/jumper_round_head_distance_filter.py [--check]
 
+A second stage (pinned_bearing.py's `--first-task TASK [--first-root DIR]`) is rebuilt with
+the same flags; its key holds the digest of the population it began with, read from its
+first stage's checkpoint, so that first stage must be here as evolved (not itself rebuilt).
+
 A rebuilt folder has no log, checkpoint or trajectory: it is for reading the controller,
 not for resuming its evolution (pinned_bearing.py evolves a run again from nothing).
 """
@@ -30,7 +34,7 @@ import pinned_bearing
 
 from emot.errors import EmotError
 from emot.run import config as cfg
-from emot.run import runner, trust
+from emot.run import runner, start_from, trust
 from emot.tasks.loader import PACKAGED
 
 HERE = Path(__file__).resolve().parent
@@ -70,6 +74,12 @@ def main() -> None:
     root = a.root.resolve()
     for size in (int(s) for s in a.sizes.split(",")):
         for config in driver.row_configs(a, size):
+            if a.first_task:  # a second stage: its key holds its start population's digest
+                try:
+                    config = second_stage(a, config)
+                except EmotError as exc:
+                    print(f"seed {config.seed}: {exc}")
+                    continue
             key = pinned_bearing.name(config, a.gain, a.law, a.gate)
             kept, folder = root / "controllers" / f"{key}.json", root / "runs" / key
             if not kept.exists():
@@ -81,6 +91,23 @@ def main() -> None:
             if a.check:
                 print(f"; {check(folder, root / 'heldout' / f'{key}.json')}", end="")
             print()
+
+
+def second_stage(a: argparse.Namespace, config: cfg.RunConfig) -> cfg.RunConfig:
+    """`config` as its second stage recorded it: its first stage's folder (by
+    pinned_bearing.second_stages' rule) and the digest of the population it began with,
+    which its key holds. That digest is read from the first stage's checkpoint, so the
+    first stage must be here with it (pinned_bearing.py evolves it again, the same)."""
+    root = (a.first_root or a.root).resolve()
+    source = root / "runs" / pinned_bearing.name(cfg.replace(config, task=a.first_task),
+                                                 a.gain, a.law, a.gate)
+    if not (source / "checkpoint").exists():
+        raise EmotError(f"its first stage {source} has no checkpoint here, and a second "
+                        "stage's key is the digest of the population it began with: evolve "
+                        "the first stage again with pinned_bearing.py (same flags, --task "
+                        "the first task), then restore")
+    return cfg.replace(config, start_from=str(source),
+                       start_digest=start_from.digest(source))
 
 
 def check(folder: Path, cached: Path) -> str:
