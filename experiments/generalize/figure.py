@@ -38,10 +38,14 @@ ROWS = (("--sizes", "0"), ("--sizes", "4"), ("--sizes", "4", "--population", "20
         ("--sizes", "4", "--population", "200", "--task", HEAD),
         ("--sizes", "4", "--population", "200", "--task", DISTANCE),
         # and its arrival gate (0.04 m) on motors that low-pass their command, head 15
-        ("--sizes", "8", "--population", "200", "--head", "15", "--task", FILTER))
-PINNED = {**{row: (10.0, "turn", 0.0) for row in ROWS[-4:-1]}, ROWS[-1]: (10.0, "turn", 0.04)}
+        ("--sizes", "8", "--population", "200", "--head", "15", "--task", FILTER),
+        # the same without `div`, evolved and judged over 25 s
+        ("--sizes", "8", "--population", "200", "--head", "15", "--functions",
+         "add,sub,mul,ifneg", "--duration", "25", "--task", FILTER))
+PINNED = {**{row: (10.0, "turn", 0.0) for row in ROWS[5:8]},
+          **{row: (10.0, "turn", 0.04) for row in ROWS[8:]}}
 COLOURS = ("#777777", "#1f77b4", "#2ca02c", "#d62728", "#9467bd", "#ff7f0e", "#8c564b",
-           "#e377c2", "#17becf")
+           "#e377c2", "#17becf", "#bcbd22")
 
 
 def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
@@ -65,11 +69,12 @@ def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
         label += "\n+ head price" if {HEAD, DISTANCE, FILTER} & set(flags) else ""
         label += "\n+ distance" if {DISTANCE, FILTER} & set(flags) else ""
         label += "\n+ gate, filter" if FILTER in flags else ""
+        label += "\nno div, 25 s" if "--duration" in flags else ""
     return label, [h for h in found if h is not None]
 
 
 def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
-    fig, (left, right) = plt.subplots(1, 2, figsize=(14.5, 4.6))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(16.5, 4.8))
     rng = np.random.default_rng(0)  # horizontal jitter only, so equal dots stay apart
     for x, ((label, hs), colour) in enumerate(zip(rows, COLOURS, strict=True)):
         jitter = rng.uniform(-0.12, 0.12, len(hs))
