@@ -74,7 +74,8 @@ def verdicts(flags: tuple[str, ...], root: Path) -> tuple[str, list[dict]]:
 
 
 def draw(rows: list[tuple[str, list[dict]]], out: Path) -> None:
-    fig, (left, right) = plt.subplots(1, 2, figsize=(16.5, 4.8))
+    fig, (left, right) = plt.subplots(1, 2, figsize=(17, 5),
+                                      gridspec_kw={"width_ratios": [1.5, 1]})  # room for ten labels
     rng = np.random.default_rng(0)  # horizontal jitter only, so equal dots stay apart
     for x, ((label, hs), colour) in enumerate(zip(rows, COLOURS, strict=True)):
         jitter = rng.uniform(-0.12, 0.12, len(hs))
