@@ -290,14 +290,20 @@ def add_pin_flags(p: argparse.ArgumentParser) -> None:
                    "runs/ are")
 
 
+def first_stage(a: argparse.Namespace, config: cfg.RunConfig) -> Path:
+    """The folder of `config`'s first stage (--first-task): the same run evolved with that
+    task, under --first-root (default --root)."""
+    root = (a.first_root or a.root).resolve()
+    return root / "runs" / name(cfg.replace(config, task=a.first_task), a.gain, a.law, a.gate)
+
+
 def second_stages(a: argparse.Namespace, configs: list[cfg.RunConfig]
                   ) -> list[cfg.RunConfig]:
     """`configs`, each starting from its first stage (--first-task) where that has finished;
     those whose first stage has not are left out, with a line saying so."""
-    root = (a.first_root or a.root).resolve()
     out = []
     for c in configs:
-        source = root / "runs" / name(cfg.replace(c, task=a.first_task), a.gain, a.law, a.gate)
+        source = first_stage(a, c)
         if (source / "best.json").exists():
             out.append(cfg.replace(c, start_from=str(source)))
         else:

@@ -94,13 +94,11 @@ def main() -> None:
 
 
 def second_stage(a: argparse.Namespace, config: cfg.RunConfig) -> cfg.RunConfig:
-    """`config` as its second stage recorded it: its first stage's folder (by
-    pinned_bearing.second_stages' rule) and the digest of the population it began with,
-    which its key holds. That digest is read from the first stage's checkpoint, so the
-    first stage must be here with it (pinned_bearing.py evolves it again, the same)."""
-    root = (a.first_root or a.root).resolve()
-    source = root / "runs" / pinned_bearing.name(cfg.replace(config, task=a.first_task),
-                                                 a.gain, a.law, a.gate)
+    """`config` as its second stage recorded it: its first stage's folder and the digest
+    of the population it began with, which its key holds. That digest is read from the
+    first stage's checkpoint, so the first stage must be here with it (pinned_bearing.py
+    evolves it again, the same)."""
+    source = pinned_bearing.first_stage(a, config)
     if not (source / "checkpoint").exists():
         raise EmotError(f"its first stage {source} has no checkpoint here, and a second "
                         "stage's key is the digest of the population it began with: evolve "
