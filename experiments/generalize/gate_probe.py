@@ -65,9 +65,7 @@ def judge(run: runner.Run, folder: Path, content: dict[str, Any], point: np.ndar
 
 def probe(folder: Path, radii: list[float]) -> list[str]:
     content = controller.read(folder / "best.json")
-    # pinned_bearing.py's runs hold a gain outside Table 2's constant range: its loader
-    run, best = (pinned_bearing.load if folder.name.startswith("pinned") else
-                 generalize.load)(folder)
+    run, best = pinned_bearing.load_any(folder)
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
     rows = []

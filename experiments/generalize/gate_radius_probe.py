@@ -30,7 +30,7 @@ import pinned_bearing
 from failures import failed_checks
 
 from emot.gep.genome import Population
-from emot.run import generalize, targets
+from emot.run import generalize, runner, targets
 
 HERE = Path(__file__).resolve().parent
 
@@ -42,8 +42,7 @@ def with_radius(best: Population, radius: float) -> Population:
     return out
 
 
-def row(folder: Path, radius: float) -> tuple[dict, str]:
-    run, best = pinned_bearing.load(folder)
+def row(folder: Path, run: runner.Run, best: Population, radius: float) -> tuple[dict, str]:
     points = targets.held_out(run.character.model, run.config.target_site,
                               run.config.target_radius)
     results = generalize.evaluate(run, with_radius(best, radius), points)
@@ -57,15 +56,16 @@ def row(folder: Path, radius: float) -> tuple[dict, str]:
 
 
 def probe(folder: Path, radii: list[float]) -> None:
-    own = float(pinned_bearing.load(folder)[1].constants[0, 1, 1])
+    run, best = pinned_bearing.load(folder)
+    own = float(best.constants[0, 1, 1])
     cached = json.loads((HERE / "heldout" / f"{folder.name}.json").read_text())
-    verdict, text = row(folder, own)
+    verdict, text = row(folder, run, best, own)
     if any(verdict[k] != cached[k] for k in verdict):
         raise SystemExit(f"{folder.name}: at its own radius the probe gives {verdict}, the "
                          f"cached verdict {cached}: the probe does not replay the run")
     print(text, flush=True)
     for r in radii:
-        print(row(folder, r)[1], flush=True)
+        print(row(folder, run, best, r)[1], flush=True)
 
 
 def main() -> None:

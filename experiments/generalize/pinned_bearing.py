@@ -161,6 +161,13 @@ def load(folder: Path) -> tuple[runner.Run, Population]:
     return run, generalize.best_individual(wide, content)
 
 
+def load_any(folder: Path) -> tuple[runner.Run, Population]:
+    """A finished run of this folder and its best: a pinned run's (its folder named
+    pinned...) by `load`, whose gain lies outside Table 2's constant range, any other by
+    generalize.load."""
+    return (load if folder.name.startswith("pinned") else generalize.load)(folder)
+
+
 def name(config: cfg.RunConfig, gain: float, law: str = "proportional", gate: float = 0.0
          ) -> str:
     gated = f"-gate{gate:g}" if gate > 0 else ""

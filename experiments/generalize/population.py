@@ -33,9 +33,7 @@ VALIDATION = 20
 
 
 def scan(folder: Path, top: int, validation: bool = False) -> None:
-    # pinned_bearing.py's runs hold a gain outside Table 2's constant range: its loader
-    run, _ = (pinned_bearing.load if folder.name.startswith("pinned") else
-              generalize.load)(folder)
+    run, _ = pinned_bearing.load_any(folder)
     population = checkpoint.read(folder / "checkpoint").state.population
     rows = [driver.verdict(run, population.take(np.array([i])))
             for i in range(population.size)]
