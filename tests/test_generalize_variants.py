@@ -81,6 +81,14 @@ def test_the_invariant_sense_adds_no_force_and_is_the_velocity_seen_from_the_bea
         assert np.allclose(data.sensor("base_vel_b").data, seen, atol=1e-12)
 
 
+def test_the_metronome_adds_only_a_sense() -> None:
+    """jumper_round_distance_filter_clock.xml moves the lamp as its filtered model does, bit
+    for bit under random commands, and its `clock` sense is -cos(4 pi t) (clock_check.py)."""
+    import clock_check
+
+    assert clock_check.stray(seconds=5.0, seed=1) < 0.1  # a wrong period or a still clock: ~2
+
+
 def test_the_pinned_bearing_is_every_individuals_first_gene(tmp_path: Path) -> None:
     """pinned_bearing.PinnedEngine: after init and after every tell, gene 0 of every
     individual is the pointing law and the other genes are the engine's own."""

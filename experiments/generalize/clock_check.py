@@ -18,14 +18,16 @@ import numpy as np
 VARIANTS = Path(__file__).resolve().parent / "variants"
 
 
-def main(seconds: float = 25.0, seed: int = 0) -> None:
+def stray(seconds: float = 25.0, seed: int = 0) -> float:
+    """How far the clock sense strays from -cos(4 pi t) over `seconds`; raises if the lamp
+    moves differently with the clock."""
     plain = mujoco.MjModel.from_xml_path(str(VARIANTS / "jumper_round_distance_filter.xml"))
     clocked = mujoco.MjModel.from_xml_path(
         str(VARIANTS / "jumper_round_distance_filter_clock.xml"))
     a, b = mujoco.MjData(plain), mujoco.MjData(clocked)
     adr = clocked.sensor_adr[mujoco.mj_name2id(clocked, mujoco.mjtObj.mjOBJ_SENSOR, "clock")]
     rng = np.random.default_rng(seed)
-    stray = 0.0
+    worst = 0.0
     for step in range(round(seconds / plain.opt.timestep)):
         if step % 2 == 0:
             a.ctrl[:] = b.ctrl[:] = rng.uniform(plain.actuator_ctrlrange[:, 0],
@@ -35,9 +37,13 @@ def main(seconds: float = 25.0, seed: int = 0) -> None:
         if not np.array_equal(a.qpos, b.qpos[:plain.nq]):
             raise SystemExit(f"the lamp moves differently with the clock at t = {a.time:.3f} s")
         mujoco.mj_forward(clocked, b)
-        stray = max(stray, abs(b.sensordata[adr] + np.cos(4 * np.pi * b.time)))
+        worst = max(worst, abs(b.sensordata[adr] + np.cos(4 * np.pi * b.time)))
+    return worst
+
+
+def main(seconds: float = 25.0) -> None:
     print(f"lamp identical with and without the clock over {seconds:g} s (qpos, bit for bit); "
-          f"clock within {stray:.3f} of -cos(4 pi t)")
+          f"clock within {stray(seconds):.3f} of -cos(4 pi t)")
 
 
 if __name__ == "__main__":
