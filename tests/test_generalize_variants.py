@@ -163,6 +163,55 @@ def test_the_arrival_gate_holds_every_leg_gene_and_leaves_the_command_free(
         assert expr(far) == controller.parse_expression(command, functions, terminals)(far)
 
 
+ALWAYS_PASSES = """
+import numpy as np
+from emot.tasks import jumper
+from emot.tasks.base import Task
+
+TASK = Task(name="jumper", character={character!r}, measure=jumper.measure,
+            score=jumper.score, success=lambda m: np.ones(np.shape(m["distance"]), bool),
+            senses=("k1", "k2", "k3", "base_vel_b", "target", "distance"), frame_every=2,
+            control_interval=2, quality=jumper.QUALITY)
+"""
+
+
+def test_restarts_run_a_seed_again_until_an_attempt_passes(tmp_path: Path) -> None:
+    """pinned_bearing --attempts K: a seed's attempts run seeds s, s + 1000, ... one after
+    another until one passes its training targets (here: a task that never passes in 0.2 s
+    runs all K, the fittest delivered; one that always passes stops at the first), each
+    attempt cached as a run of its own, the CPU counted over all of them."""
+    import argparse
+
+    from emot.run import trust
+
+    passes = tmp_path / "passes.py"
+    passes.write_text(ALWAYS_PASSES.format(
+        character=str(HERE / "variants" / "jumper_round_distance.xml")))
+    never = HERE / "variants" / "jumper_round_head_distance.py"
+    a = argparse.Namespace(gain=10.0, law="turn", gate=0.04, workers=1, report=False,
+                           attempts=3)
+    for task, ran_expected in ((never, 3), (passes, 1)):
+        trust.remember(task)
+        tiny = cfg.replace(cfg.RunConfig(task=str(task)), targets=2, gep_population_size=6,
+                           generations=1, duration=0.2, seed=3, head=15)
+        (summary, ran, cpu_s), = pinned_bearing.summaries(a, tmp_path, [tiny])
+        assert ran == ran_expected
+        seeds = [3 + 1000 * k for k in range(ran)]
+        names = [pinned_bearing.name(cfg.replace(tiny, seed=s), 10.0, "turn", 0.04)
+                 for s in seeds]
+        cached = [json.loads((tmp_path / "results" / f"{n}.json").read_text()) for n in names]
+        assert [c["config"]["seed"] for c in cached] == seeds
+        assert cpu_s == sum(c["cpu_s"] for c in cached)
+        assert summary == pinned_bearing.delivered(cached)
+        assert summary["final"]["success"] == (task == passes)
+    none_pass = [{"final": {"success": False, "adjusted": x}} for x in (0.2, 0.5, 0.4)]
+    assert pinned_bearing.delivered(none_pass) is none_pass[1]  # the fittest
+    first_pass = [{"final": {"success": False, "adjusted": 0.9}},
+                  {"final": {"success": True, "adjusted": 0.3}},
+                  {"final": {"success": True, "adjusted": 0.6}}]
+    assert pinned_bearing.delivered(first_pass) is first_pass[1]
+
+
 def test_the_gate_zeroes_every_command_within_its_radius() -> None:
     """gate_probe.gated: the run's formulas behind `ifneg(|target|^2 - r^2, 0, ...)`,
     which the portable controller (best.json's text) reads; radius 0 leaves them as is."""

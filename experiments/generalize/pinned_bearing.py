@@ -17,7 +17,7 @@ held-out targets as every row is (generalize.verdict).
 
     .venv/bin/python experiments/generalize/pinned_bearing.py --sizes 4 --seeds 101-104
         [--gain 2] [--law turn] [--gate 0.04] [--population 200] [--workers 2] [--report]
-        [--first-task TASK [--first-root DIR]]
+        [--first-task TASK [--first-root DIR]] [--attempts K]
 
 With `--gate R` (a task that senses `distance`) the stop is given as well: every other gene
 is held at `ifneg(distance - R, 0, command)` — each command 0, so each velocity motor holds
@@ -29,6 +29,12 @@ With `--first-task TASK` a run is a second stage (emot's `--start-from`): it beg
 last population of the same run (flags, seed, so the same training targets) evolved with
 TASK, its pin written again, and evolves with `--task` for its generations anew; the first
 stage must have finished under `--first-root` (default `--root`).
+
+With `--attempts K` each seed is a row's restarts (emot's `--stop-on-success --attempts K`):
+attempts with seeds seed, seed + 1000, ... (other training targets each) run one after
+another until one passes its training targets, at most K; the first that passes is
+delivered, else the fittest, and the row's CPU counts every attempt (RESULTS.md, "Restarts,
+counted": at one run in sixteen passing, about 19 attempts a seed for a 0.7 chance).
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
 verdicts in heldout/pinned+GAIN-KEY.json. A run cut short goes on from its last
@@ -46,8 +52,7 @@ import dataclasses
 import functools
 import json
 import shutil
-from collections.abc import Iterator
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from contextlib import ExitStack
 from pathlib import Path
 from typing import Any
@@ -55,6 +60,7 @@ from typing import Any
 import generalize as driver  # this folder's driver: its runs and their flags
 import numpy as np
 
+from emot import api
 from emot.errors import EmotError
 from emot.gep.algorithm import Engine, GepState
 from emot.gep.genome import Population
@@ -261,23 +267,54 @@ def _continued(folder: Path, config: cfg.RunConfig, engine: Any,
 
 
 def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
-              ) -> Iterator[dict | None]:
-    """Each config's summary in turn, as soon as its run ends (the runs not cached go on in
-    the pool meanwhile); None for one neither cached nor run (--report)."""
-    paths = [root / "results" / f"{name(c, a.gain, a.law, a.gate)}.json" for c in configs]
+              ) -> list[tuple[dict, int, float] | None]:
+    """Each config's delivered run: its summary, how many attempts ran and their CPU seconds
+    in all; None for one neither cached nor run (--report). With `--attempts K` a config is
+    run again with seeds seed + 1000 k (emot's restarts, api.ATTEMPT_STRIDE; other training
+    targets each time) until one attempt passes its training targets or K have run; the
+    delivered run is the first that passes, else the fittest (the final adjusted fitness).
+    Attempts of different configs run side by side in the pool, those of one config one
+    after another, so what is delivered does not depend on the order they end in."""
+    attempts = max(1, getattr(a, "attempts", 1))
     with ExitStack() as stack:
-        jobs = {}
-        todo = [i for i, path in enumerate(paths) if not path.exists()]
-        if todo and not a.report:
-            pool = stack.enter_context(ProcessPoolExecutor(a.workers))
-            threads = max(1, 2 // max(1, a.workers))
-            jobs = {i: pool.submit(run_one, cfg.replace(configs[i], threads=threads),
-                                   str(root), a.gain, a.law, (), a.gate) for i in todo}
-        for i, path in enumerate(paths):  # under the paths the sweep began with
-            if i in jobs:
-                path.parent.mkdir(parents=True, exist_ok=True)  # a fresh --root has none
-                path.write_text(json.dumps(jobs[i].result(), indent=1) + "\n")
-            yield json.loads(path.read_text()) if path.exists() else None
+        pool = None if a.report else stack.enter_context(ProcessPoolExecutor(a.workers))
+        threads = max(1, 2 // max(1, a.workers))
+        pending = {}
+        ran: list[list[dict]] = [[] for _ in configs]
+
+        def submit(i: int, k: int) -> None:
+            c = cfg.replace(configs[i], seed=configs[i].seed + api.ATTEMPT_STRIDE * k)
+            path = root / "results" / f"{name(c, a.gain, a.law, a.gate)}.json"
+            if path.exists() or pool is None:
+                done: Future = Future()
+                done.set_result(json.loads(path.read_text()) if path.exists() else None)
+            else:
+                done = pool.submit(run_one, cfg.replace(c, threads=threads), str(root),
+                                   a.gain, a.law, (), a.gate)
+            pending[done] = (i, k, path)
+
+        for i in range(len(configs)):
+            submit(i, 0)
+        while pending:
+            for job in wait(pending, return_when=FIRST_COMPLETED).done:
+                i, k, path = pending.pop(job)
+                summary = job.result()
+                if summary is None:  # --report, not cached
+                    continue
+                if not path.exists():  # under the key the run began with
+                    path.parent.mkdir(parents=True, exist_ok=True)  # a fresh --root has none
+                    path.write_text(json.dumps(summary, indent=1) + "\n")
+                ran[i].append(summary)
+                if not summary["final"]["success"] and k + 1 < attempts:
+                    submit(i, k + 1)
+    return [(delivered(r), len(r), sum(s["cpu_s"] for s in r)) if r else None for r in ran]
+
+
+def delivered(attempts: list[dict]) -> dict:
+    """Of one config's attempts (in order), the first that passes its training targets,
+    else the fittest (the highest final adjusted fitness; the first of equals)."""
+    passing = [s for s in attempts if s["final"]["success"]]
+    return passing[0] if passing else max(attempts, key=lambda s: s["final"]["adjusted"])
 
 
 def add_pin_flags(p: argparse.ArgumentParser) -> None:
@@ -295,6 +332,9 @@ def add_pin_flags(p: argparse.ArgumentParser) -> None:
                    "under --first-root (default --root), its pin written again")
     p.add_argument("--first-root", type=Path, default=None, help="where the first stage's "
                    "runs/ are")
+    p.add_argument("--attempts", type=int, default=1, help="restarts: run each seed again "
+                   "(seed + 1000 k) until an attempt passes its training targets, at most "
+                   "this many times; the first that passes is delivered, else the fittest")
 
 
 def first_stage(a: argparse.Namespace, config: cfg.RunConfig) -> Path:
@@ -334,18 +374,21 @@ def main() -> None:
             f" ({a.law})" if a.law != "proportional" else "") + (
             f", gate {a.gate:g} m" if a.gate > 0 else "") + (
             f", from {Path(a.first_task).stem}" if a.first_task else "")
-        for c, s in zip(configs, summaries(a, root, configs), strict=True):
-            if not s:
+        for c, got in zip(configs, summaries(a, root, configs), strict=True):
+            if not got:
                 continue
+            s, ran, cpu_s = got
             h = driver.cached_verdict(root / "heldout" / f"{s['key']}.json",
                                       root / "runs" / s["key"],
                                       lambda run, best: driver.verdict(run, best), load)
             if h is None:
                 continue
-            print(f"| {label} | {c.seed} | {s['final']['success']} | {h['successes']} | "
+            seed = c.seed if ran == 1 and a.attempts <= 1 else (
+                f"{c.seed} (seed {s['config']['seed']}, {ran} of {a.attempts} attempts)")
+            print(f"| {label} | {seed} | {s['final']['success']} | {h['successes']} | "
                   f"{h['within_5']} | {h['paper_successes']} | "
                   f"{100 * h['distance_median']:.0f} % | {h['still_median']:.2g} rad/s | "
-                  f"{s['cpu_s'] / 60:.1f} min |", flush=True)
+                  f"{cpu_s / 60:.1f} min |", flush=True)
 
 
 if __name__ == "__main__":
