@@ -181,6 +181,7 @@ def test_restarts_run_a_seed_again_until_an_attempt_passes(tmp_path: Path) -> No
     runs all K, the fittest delivered; one that always passes stops at the first), each
     attempt cached as a run of its own, the CPU counted over all of them."""
     import argparse
+    import itertools
 
     from emot.run import trust
 
@@ -188,22 +189,27 @@ def test_restarts_run_a_seed_again_until_an_attempt_passes(tmp_path: Path) -> No
     passes.write_text(ALWAYS_PASSES.format(
         character=str(HERE / "variants" / "jumper_round_distance.xml")))
     never = HERE / "variants" / "jumper_round_head_distance.py"
-    a = argparse.Namespace(gain=10.0, law="turn", gate=0.04, workers=1, report=False,
-                           attempts=3)
-    for task, ran_expected in ((never, 3), (passes, 1)):
+    got = {}
+    for (task, ran_expected), workers in itertools.product(((never, 3), (passes, 1)), (1, 2)):
+        a = argparse.Namespace(gain=10.0, law="turn", gate=0.04, workers=workers,
+                               report=False, attempts=3)
         trust.remember(task)
         tiny = cfg.replace(cfg.RunConfig(task=str(task)), targets=2, gep_population_size=6,
                            generations=1, duration=0.2, seed=3, head=15)
-        (summary, ran, cpu_s), = pinned_bearing.summaries(a, tmp_path, [tiny])
+        root = tmp_path / f"{task.stem}-{workers}"  # two workers: attempts taken early
+        (summary, ran, cpu_s), = pinned_bearing.summaries(a, root, [tiny])
+        got.setdefault(task, []).append((summary, ran, cpu_s))
         assert ran == ran_expected
         seeds = [3 + 1000 * k for k in range(ran)]
         names = [pinned_bearing.name(cfg.replace(tiny, seed=s), 10.0, "turn", 0.04)
                  for s in seeds]
-        cached = [json.loads((tmp_path / "results" / f"{n}.json").read_text()) for n in names]
+        cached = [json.loads((root / "results" / f"{n}.json").read_text()) for n in names]
         assert [c["config"]["seed"] for c in cached] == seeds
         assert cpu_s == sum(c["cpu_s"] for c in cached)
         assert summary == pinned_bearing.delivered(cached)
         assert summary["final"]["success"] == (task == passes)
+    for (one, two) in got.values():  # the same report at any worker count (not the CPU)
+        assert one[0]["final"] == two[0]["final"] and one[1] == two[1]
     none_pass = [{"final": {"success": False, "adjusted": x}} for x in (0.2, 0.5, 0.4)]
     assert pinned_bearing.delivered(none_pass) is none_pass[1]  # the fittest
     first_pass = [{"final": {"success": False, "adjusted": 0.9}},

@@ -31,10 +31,10 @@ TASK, its pin written again, and evolves with `--task` for its generations anew;
 stage must have finished under `--first-root` (default `--root`).
 
 With `--attempts K` each seed is a row's restarts (emot's `--stop-on-success --attempts K`):
-attempts with seeds seed, seed + 1000, ... (other training targets each) run one after
-another until one passes its training targets, at most K; the first that passes is
-delivered, else the fittest, and the row's CPU counts every attempt (RESULTS.md, "Restarts,
-counted": at one run in sixteen passing, about 19 attempts a seed for a 0.7 chance).
+attempts with seeds seed, seed + 1000, ... (other training targets each) until one passes
+its training targets, at most K; the first that passes is delivered, else the fittest, and
+a seed's CPU counts its attempts up to that one (RESULTS.md, "Restarts, counted": at one
+run in sixteen passing, about 19 attempts a seed for a 0.7 chance).
 
 Runs in runs/pinned+GAIN-KEY/ (not committed), summaries in results/pinned+GAIN-KEY.json,
 verdicts in heldout/pinned+GAIN-KEY.json. A run cut short goes on from its last
@@ -268,33 +268,49 @@ def _continued(folder: Path, config: cfg.RunConfig, engine: Any,
 
 def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
               ) -> list[tuple[dict, int, float] | None]:
-    """Each config's delivered run: its summary, how many attempts ran and their CPU seconds
+    """Each config's delivered run: its summary, the attempts it took and their CPU seconds
     in all; None for one neither cached nor run (--report). With `--attempts K` a config is
     run again with seeds seed + 1000 k (emot's restarts, api.ATTEMPT_STRIDE; other training
-    targets each time) until one attempt passes its training targets or K have run; the
-    delivered run is the first that passes, else the fittest (the final adjusted fitness).
-    Attempts of different configs run side by side in the pool, those of one config one
-    after another, so what is delivered does not depend on the order they end in."""
+    targets each time) until an attempt passes its training targets, at most K times; the
+    delivered run is the first that passes (in attempt order), else the fittest (the final
+    adjusted fitness). What a seed costs counts its attempts up to the delivered one, as
+    restarts one after another would; so that idle workers are used, the pool takes a
+    seed's next attempt before its earlier ones end (the lowest attempt of any seed not yet
+    passing first), and such an attempt past the first passing one is run and cached but
+    neither delivered nor counted: what is reported does not depend on the order runs end
+    in, nor on --workers."""
     attempts = max(1, getattr(a, "attempts", 1))
+    ran: list[dict[int, dict]] = [{} for _ in configs]
+    queued = [0] * len(configs)  # each seed's next attempt to submit
+    pending: dict[Future, tuple[int, int, Path]] = {}
     with ExitStack() as stack:
         pool = None if a.report else stack.enter_context(ProcessPoolExecutor(a.workers))
         threads = max(1, 2 // max(1, a.workers))
-        pending = {}
-        ran: list[list[dict]] = [[] for _ in configs]
 
-        def submit(i: int, k: int) -> None:
+        def submit(i: int) -> None:
+            k, queued[i] = queued[i], queued[i] + 1
             c = cfg.replace(configs[i], seed=configs[i].seed + api.ATTEMPT_STRIDE * k)
             path = root / "results" / f"{name(c, a.gain, a.law, a.gate)}.json"
             if path.exists() or pool is None:
-                done: Future = Future()
-                done.set_result(json.loads(path.read_text()) if path.exists() else None)
+                job: Future = Future()
+                job.set_result(json.loads(path.read_text()) if path.exists() else None)
             else:
-                done = pool.submit(run_one, cfg.replace(c, threads=threads), str(root),
-                                   a.gain, a.law, (), a.gate)
-            pending[done] = (i, k, path)
+                job = pool.submit(run_one, cfg.replace(c, threads=threads), str(root),
+                                  a.gain, a.law, (), a.gate)
+            pending[job] = (i, k, path)
+
+        def fill() -> None:
+            open_ = [i for i in range(len(configs)) if queued[i] < attempts
+                     and not any(r["final"]["success"] for r in ran[i].values())]
+            busy = sum(not job.done() for job in pending)
+            for i in sorted(open_, key=lambda i: (queued[i], i)):
+                if busy < max(1, a.workers):
+                    busy += 1
+                    submit(i)
 
         for i in range(len(configs)):
-            submit(i, 0)
+            submit(i)
+        fill()  # idle workers take second attempts at once
         while pending:
             for job in wait(pending, return_when=FIRST_COMPLETED).done:
                 i, k, path = pending.pop(job)
@@ -304,10 +320,25 @@ def summaries(a: argparse.Namespace, root: Path, configs: list[cfg.RunConfig]
                 if not path.exists():  # under the key the run began with
                     path.parent.mkdir(parents=True, exist_ok=True)  # a fresh --root has none
                     path.write_text(json.dumps(summary, indent=1) + "\n")
-                ran[i].append(summary)
-                if not summary["final"]["success"] and k + 1 < attempts:
-                    submit(i, k + 1)
-    return [(delivered(r), len(r), sum(s["cpu_s"] for s in r)) if r else None for r in ran]
+                ran[i][k] = summary
+            fill()
+    return [counted(r) for r in ran]
+
+
+def counted(ran: dict[int, dict]) -> tuple[dict, int, float] | None:
+    """A seed's delivered run, the attempts it took and their CPU seconds: its attempts in
+    order up to the first that passes (all, when none does; a gap, --report's uncached
+    attempt, ends them)."""
+    order = []
+    for k in range(len(ran)):
+        if k not in ran:
+            break
+        order.append(ran[k])
+        if ran[k]["final"]["success"]:
+            break
+    if not order:
+        return None
+    return delivered(order), len(order), sum(s["cpu_s"] for s in order)
 
 
 def delivered(attempts: list[dict]) -> dict:
