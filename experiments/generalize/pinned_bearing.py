@@ -395,6 +395,11 @@ def main() -> None:
     driver.add_sweep_flags(p)
     add_pin_flags(p)
     a = p.parse_args()
+    if a.attempts < 1:
+        p.error(f"--attempts must be 1 or more, not {a.attempts}")
+    if a.attempts > 1 and a.first_task:
+        p.error("--attempts with --first-task: an attempt's seed has no first stage of its "
+                "own; run the first stage's restarts instead")
     root = a.root.resolve()
     print(driver.HEADER)
     for size in (int(s) for s in a.sizes.split(",")):
