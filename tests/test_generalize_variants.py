@@ -176,10 +176,11 @@ TASK = Task(name="jumper", character={character!r}, measure=jumper.measure,
 
 
 def test_restarts_run_a_seed_again_until_an_attempt_passes(tmp_path: Path) -> None:
-    """pinned_bearing --attempts K: a seed's attempts run seeds s, s + 1000, ... one after
-    another until one passes its training targets (here: a task that never passes in 0.2 s
-    runs all K, the fittest delivered; one that always passes stops at the first), each
-    attempt cached as a run of its own, the CPU counted over all of them."""
+    """pinned_bearing --attempts K: a seed's attempts run seeds s, s + 1000, ... until one
+    passes its training targets (here: a task that never passes in 0.2 s runs all K, the
+    fittest delivered; one that always passes stops at the first), each attempt cached as a
+    run of its own, the CPU counted over the attempts up to the delivered one; at two
+    workers (a later attempt taken early) the report is the same."""
     import argparse
     import itertools
 

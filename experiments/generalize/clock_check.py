@@ -3,7 +3,7 @@
     .venv/bin/python experiments/generalize/clock_check.py
 
 Steps jumper_round_distance_filter.xml and its clock variant side by side for 25 s under the
-same random commands (a new one every control step), and stops with an error unless the
+same random commands (a new one every control step), and raises an error unless the
 lamp's every coordinate (qpos) is the same in both, bit for bit, at every step; prints how
 far the `clock` sense strays from -cos(4 pi t) (the integrator's phase drift).
 """
@@ -35,7 +35,8 @@ def stray(seconds: float = 25.0, seed: int = 0) -> float:
         mujoco.mj_step(plain, a)
         mujoco.mj_step(clocked, b)
         if not np.array_equal(a.qpos, b.qpos[:plain.nq]):
-            raise SystemExit(f"the lamp moves differently with the clock at t = {a.time:.3f} s")
+            raise RuntimeError(f"the lamp moves differently with the clock at t = "
+                               f"{a.time:.3f} s")
         mujoco.mj_forward(clocked, b)
         worst = max(worst, abs(b.sensordata[adr] + np.cos(4 * np.pi * b.time)))
     return worst
